@@ -1,0 +1,2 @@
+//! Output files (SPEC §8): packing files, curves, crack pictures, ParaView series.
+pub mod packing;

@@ -1,0 +1,1 @@
+//! packing.csv, packing.json, packing.svg writers.
