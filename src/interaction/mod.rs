@@ -1,1 +1,194 @@
-//! (in progress)
+//! Interactions: kinematics (the `B` rows of Eqs. 3, 10, 16) plus a law with committed, trial
+//! and step-locked history.
+//!
+//! The element stiffness is `K = Σ_i k_i B_iᵀ B_i` with the secant `k_i` of the law; internal
+//! forces are `f = Σ_i F_i B_iᵀ` with the law's forces `F_i`. `f` is the generalized force that
+//! must be applied to the two bodies to hold the relative displacement (minus the contact action).
+
+pub mod bar_bar;
+pub mod bar_particle;
+pub mod particle_particle;
+pub mod point_contact;
+
+use crate::law::{History, Law, Rel, Response};
+use nalgebra::SMatrix;
+
+/// 6 × 6 element matrix over `[u_Ax, u_Ay, θ_A, u_Bx, u_By, θ_B]`.
+pub type Matrix6 = SMatrix<f64, 6, 6>;
+
+/// Which kind of interaction (for records and pictures).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Particle–particle bond (Eq. 3).
+    ParticleParticle,
+    /// Bar–bar joint (Eq. 10).
+    BarBar,
+    /// Bar–particle interface (Eq. 16, corrected).
+    BarParticle,
+    /// Plate–particle tie (SPEC §3.4).
+    PlateTie,
+}
+
+/// The `B` rows of one interaction: relative displacement `δ_i = B_i · d` for the 6 DOFs of its
+/// two bodies. Unused rows are zero.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    pub rows: [[f64; 6]; 3],
+}
+
+impl Kinematics {
+    /// `δ = B d`.
+    pub fn relative(&self, d: &[f64; 6]) -> Rel {
+        let mut rel = [0.0; 3];
+        for (r, row) in rel.iter_mut().zip(&self.rows) {
+            *r = row.iter().zip(d).map(|(b, x)| b * x).sum();
+        }
+        rel
+    }
+
+    /// `f = Σ_i F_i B_iᵀ`.
+    pub fn forces(&self, force: &[f64; 3]) -> [f64; 6] {
+        let mut f = [0.0; 6];
+        for (fi, row) in force.iter().zip(&self.rows) {
+            if *fi != 0.0 {
+                for (x, b) in f.iter_mut().zip(row) {
+                    *x += fi * b;
+                }
+            }
+        }
+        f
+    }
+
+    /// `K = Σ_i k_i B_iᵀ B_i`.
+    pub fn stiffness(&self, k: &[f64; 3]) -> Matrix6 {
+        let mut m = Matrix6::zeros();
+        for (ki, row) in k.iter().zip(&self.rows) {
+            if *ki == 0.0 {
+                continue;
+            }
+            for a in 0..6 {
+                if row[a] == 0.0 {
+                    continue;
+                }
+                for b in 0..6 {
+                    m[(a, b)] += ki * row[a] * row[b];
+                }
+            }
+        }
+        m
+    }
+}
+
+/// One interaction between bodies `a` and `b`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Interaction {
+    pub kind: Kind,
+    pub a: usize,
+    pub b: usize,
+    pub kin: Kinematics,
+    pub law: Law,
+    /// Last converged history.
+    pub committed: History,
+    /// History of the current iterate (not yet converged).
+    pub trial: History,
+    /// Running maximum of the damage over the iterations of the current step.
+    pub damage_lock: f64,
+    /// Last response (of the trial state).
+    pub response: Response,
+}
+
+impl Interaction {
+    /// A new interaction with virgin history.
+    pub fn new(kind: Kind, a: usize, b: usize, kin: Kinematics, law: Law) -> Self {
+        let (response, trial) = law.respond(&History::default(), [0.0; 3]);
+        Interaction {
+            kind,
+            a,
+            b,
+            kin,
+            law,
+            committed: History::default(),
+            trial,
+            damage_lock: 0.0,
+            response,
+        }
+    }
+
+    /// Evaluate the law at the DOFs `d` from the converged history, with damage locked at its
+    /// running maximum over the step (when `lock` is set). Stores the trial state.
+    pub fn evaluate(&mut self, d: &[f64; 6], lock: bool) -> &Response {
+        let rel = self.kin.relative(d);
+        let mut h = self.committed;
+        if lock {
+            h.damage = h.damage.max(self.damage_lock);
+        }
+        let (r, t) = self.law.respond(&h, rel);
+        if lock {
+            self.damage_lock = self.damage_lock.max(t.damage);
+        }
+        self.trial = t;
+        self.response = r;
+        &self.response
+    }
+
+    /// Accept the trial state as converged.
+    pub fn commit(&mut self) {
+        self.committed = self.trial;
+        self.damage_lock = self.committed.damage;
+    }
+
+    /// Discard the trial state (failed step).
+    pub fn rollback(&mut self) {
+        self.trial = self.committed;
+        self.damage_lock = self.committed.damage;
+    }
+
+    /// Element force vector of the trial state.
+    pub fn forces(&self) -> [f64; 6] {
+        self.kin.forces(&self.response.force)
+    }
+
+    /// Secant element matrix of the trial state, with damage clamped so that no stiffness falls
+    /// below `floor` times its elastic value (SPEC §5: clamp at 1 − 1e−6 in the matrix only).
+    pub fn secant_matrix(&self, floor: f64) -> Matrix6 {
+        let e = self.law.elastic_stiffness();
+        let s = self.response.secant;
+        let k = [s[0].max(floor * e[0]), s[1].max(floor * e[1]), s[2].max(floor * e[2])];
+        self.kin.stiffness(&k)
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod testing {
+    //! Shared checks for every kinematics: symmetry and rigid-body modes.
+    use super::*;
+
+    /// Rigid motions of the pair with centres `xa`, `xb`: x, y translation, rotation about `p`.
+    pub fn rigid_modes(xa: [f64; 2], xb: [f64; 2], p: [f64; 2]) -> [[f64; 6]; 3] {
+        let rot = |x: [f64; 2]| [-(x[1] - p[1]), x[0] - p[0]];
+        let (ra, rb) = (rot(xa), rot(xb));
+        [
+            [1.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0, 1.0, 0.0],
+            [ra[0], ra[1], 1.0, rb[0], rb[1], 1.0],
+        ]
+    }
+
+    /// Symmetric matrix, zero forces under the three rigid motions.
+    pub fn check_rigid_and_symmetric(kin: &Kinematics, k: [f64; 3], xa: [f64; 2], xb: [f64; 2]) {
+        let m = kin.stiffness(&k);
+        let scale = m.abs().max();
+        assert!((m - m.transpose()).abs().max() <= 1e-14 * scale, "not symmetric");
+        for p in [[0.0, 0.0], [13.7, -4.2], [-250.0, 80.0]] {
+            for mode in rigid_modes(xa, xb, p) {
+                let rel = kin.relative(&mode);
+                let lever = 1.0 + p[0].abs() + p[1].abs();
+                for r in rel {
+                    assert!(r.abs() < 1e-12 * lever, "rigid motion strains the contact: {rel:?}");
+                }
+                let f = m * nalgebra::SVector::<f64, 6>::from_row_slice(&mode);
+                assert!(f.abs().max() <= 1e-12 * scale * lever, "rigid motion gives force {f:?}");
+            }
+        }
+    }
+}

@@ -1,1 +1,120 @@
-//! (in progress)
+//! Constitutive laws of the interactions (paper Fig. 3, bar yield, bond slip).
+//!
+//! A law maps the relative displacements of one interaction, in its local frame, to forces,
+//! secant stiffnesses and a stored energy, given the *converged* history. It is a pure function:
+//! [`Law::respond`] never mutates, so a failed iteration is rolled back by simply keeping the old
+//! history (see `interaction::Interaction` for the committed / trial / step-lock bookkeeping).
+//!
+//! Components: `[normal, shear, —]` for particle contacts, `[axial, transverse, rotation]` for
+//! bar joints and bar–particle interfaces.
+
+pub mod elastic;
+pub mod elastoplastic;
+pub mod mohr_coulomb;
+pub mod rokugo;
+
+pub use elastic::Elastic;
+pub use elastoplastic::ElastoPlastic;
+pub use mohr_coulomb::MohrCoulomb;
+pub use rokugo::Softening;
+
+/// Relative displacements of one interaction in its local frame (mm, mm, rad).
+pub type Rel = [f64; 3];
+
+/// History variables of one interaction. Each law uses the fields it needs; the others stay 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct History {
+    /// Largest normal opening reached, κ_n (mm).
+    pub kappa_n: f64,
+    /// Largest effective shear displacement reached, κ_s (mm).
+    pub kappa_s: f64,
+    /// Contact damage D ∈ [0, 1] (never decreases).
+    pub damage: f64,
+    /// Friction slip δ_s^p (Mohr–Coulomb) or plastic elongation / slip (elasto-plastic), mm.
+    pub slip: f64,
+    /// Relative displacement at this state.
+    pub rel: Rel,
+    /// Forces at this state.
+    pub force: [f64; 3],
+    /// Energy dissipated by damage so far (N·mm).
+    pub dissipated_damage: f64,
+    /// Energy dissipated by friction so far (N·mm).
+    pub dissipated_friction: f64,
+    /// Energy dissipated by steel or bond plasticity so far (N·mm).
+    pub dissipated_plastic: f64,
+    /// Whether tension (mode I) drove the last damage growth (else shear).
+    pub mode_one: bool,
+}
+
+impl History {
+    /// Total energy dissipated (N·mm).
+    pub fn dissipated(&self) -> f64 {
+        self.dissipated_damage + self.dissipated_friction + self.dissipated_plastic
+    }
+}
+
+/// Status flags of a response, for the active-set convergence check and the records.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Status {
+    /// Damage grew in this response (the contact is on its softening envelope).
+    pub damaging: bool,
+    /// Friction or plastic slip changed in this response.
+    pub slipping: bool,
+    /// Normal opening positive.
+    pub open: bool,
+}
+
+/// What a law returns for a trial relative displacement.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Response {
+    /// Forces conjugate to the relative displacements (N, N, N·mm).
+    pub force: [f64; 3],
+    /// Secant stiffnesses per component for the iteration matrix (N/mm, N/mm, N·mm/rad).
+    pub secant: [f64; 3],
+    /// Elastic energy stored at this state (N·mm).
+    pub stored: f64,
+    pub status: Status,
+}
+
+/// The law of one interaction.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Law {
+    /// Particle–particle bond (Fig. 3).
+    MohrCoulomb(MohrCoulomb),
+    /// Bar–bar joint (axial yield) or bar–particle interface (bond plateau).
+    ElastoPlastic(ElastoPlastic),
+    /// Linear elastic (plate ties).
+    Elastic(Elastic),
+}
+
+impl Law {
+    /// Response and new history for relative displacement `rel`, starting from history `h`.
+    pub fn respond(&self, h: &History, rel: Rel) -> (Response, History) {
+        match self {
+            Law::MohrCoulomb(l) => l.respond(h, rel),
+            Law::ElastoPlastic(l) => l.respond(h, rel),
+            Law::Elastic(l) => l.respond(h, rel),
+        }
+    }
+
+    /// Elastic (undamaged) stiffnesses per component.
+    pub fn elastic_stiffness(&self) -> [f64; 3] {
+        match self {
+            Law::MohrCoulomb(l) => [l.kn, l.ks, 0.0],
+            Law::ElastoPlastic(l) => l.k,
+            Law::Elastic(l) => l.k,
+        }
+    }
+
+    /// Whether the law can soften (damage).
+    pub fn can_damage(&self) -> bool {
+        matches!(self, Law::MohrCoulomb(_))
+    }
+}
+
+/// Store `force` and `rel` into a history (shared tail of every law).
+pub(crate) fn with_state(mut h: History, rel: Rel, force: [f64; 3]) -> History {
+    h.rel = rel;
+    h.force = force;
+    h
+}
