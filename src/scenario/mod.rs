@@ -3,7 +3,14 @@
 //! Names at the boundary carry their unit. [`Scenario::load`] parses and validates a file;
 //! [`Scenario::from_toml_str`] does the same for text (the `path` is only used in messages).
 
+mod derived;
+mod describe;
+mod location;
+mod packing_spec;
 mod validate;
+
+pub use derived::{content_to_area_fraction, mean_disc_area, DEFAULT_AGGREGATE_DENSITY_KG_PER_M3};
+pub use validate::MAX_AGGREGATE_AREA_FRACTION;
 
 use crate::error::ScenarioError;
 use serde::{Deserialize, Serialize};
@@ -282,7 +289,7 @@ impl Scenario {
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Scenario, ScenarioError> {
         let scenario: Scenario = toml::from_str(text).map_err(|e| ScenarioError::Parse {
             path: path.to_path_buf(),
-            message: e.to_string(),
+            message: parse_message(&e, text),
         })?;
         validate::validate(&scenario, path)?;
         Ok(scenario)
@@ -291,5 +298,20 @@ impl Scenario {
     /// Path used in messages when a scenario did not come from a file.
     pub fn unnamed() -> PathBuf {
         PathBuf::from("<scenario>")
+    }
+}
+
+/// The parser's message, prefixed by the dotted path of the offending key when it can be found
+/// (`at `concrete.colour`: TOML parse error at line 12, …`), so that unknown keys, missing fields
+/// and wrong types name their field like the validation messages do.
+fn parse_message(e: &toml::de::Error, text: &str) -> String {
+    let message = e.to_string();
+    let message = message.trim_end();
+    match e
+        .span()
+        .and_then(|span| location::dotted_path_at(text, span.start))
+    {
+        Some(field) => format!("at `{field}`: {message}"),
+        None => message.to_string(),
     }
 }
