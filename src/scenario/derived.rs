@@ -7,42 +7,42 @@ use super::{AggregateClass, Concrete, LoadingKind, Reinforcement, Scenario};
 use std::f64::consts::PI;
 
 /// Particle density used to convert an aggregate content in kg/m³ to a volume fraction when the
-/// class gives no `density_kg_per_m3` (typical of quartz and limestone aggregates) [decided].
+/// class gives no `density_kg_per_m3` (typical of quartz and limestone aggregates) \[decided\].
 pub const DEFAULT_AGGREGATE_DENSITY_KG_PER_M3: f64 = 2650.0;
 
 impl Reinforcement {
-    /// Total steel area of the real bars lumped into this one, `A_s = n π φ²/4` [mm²] (SPEC §2;
+    /// Total steel area of the real bars lumped into this one, `A_s = n π φ²/4` (mm²) (SPEC §2;
     /// paper §3.1: "the single reinforcement bar had a cross-sectional area equivalent to the total").
     pub fn steel_area_mm2(&self) -> f64 {
         f64::from(self.bars) * PI * self.diameter_mm * self.diameter_mm / 4.0
     }
 
-    /// Second moment of area, the sum over the real bars `I = n π φ⁴/64` [mm⁴] (SPEC §2, decided).
+    /// Second moment of area, the sum over the real bars `I = n π φ⁴/64` (mm⁴) (SPEC §2, decided).
     pub fn second_moment_mm4(&self) -> f64 {
         f64::from(self.bars) * PI * self.diameter_mm.powi(4) / 64.0
     }
 
-    /// Bond perimeter of the real bars, `n π φ` [mm] (used in `F_a,max`, SPEC §3.3).
+    /// Bond perimeter of the real bars, `n π φ` (mm) (used in `F_a,max`, SPEC §3.3).
     pub fn bond_perimeter_mm(&self) -> f64 {
         f64::from(self.bars) * PI * self.diameter_mm
     }
 
-    /// Bond strength plateau `τ_max = 2.5 √f_ck` [MPa] (paper §2.4, CEB-FIP 1990 confined concrete).
+    /// Bond strength plateau `τ_max = 2.5 √f_ck` (MPa) (paper §2.4, CEB-FIP 1990 confined concrete).
     pub fn tau_max_mpa(&self) -> f64 {
         2.5 * self.fck_mpa.max(0.0).sqrt()
     }
 
-    /// Steel Young's modulus `E_s` [MPa].
+    /// Steel Young's modulus `E_s` (MPa).
     pub fn e_mpa(&self) -> f64 {
         self.e_gpa * 1000.0
     }
 
-    /// Axial yield force `N_y = f_y A_s` [N] (SPEC §3.2).
+    /// Axial yield force `N_y = f_y A_s` (N) (SPEC §3.2).
     pub fn yield_force_n(&self) -> f64 {
         self.yield_mpa * self.steel_area_mm2()
     }
 
-    /// Length of the bar along its axis [mm].
+    /// Length of the bar along its axis (mm).
     pub fn length_mm(&self) -> f64 {
         self.x_end_mm - self.x_start_mm
     }
@@ -58,7 +58,7 @@ impl Reinforcement {
         }
     }
 
-    /// Axial bar–bar joint stiffness for segments of the wanted length, `E_s A_s / L` [N/mm]
+    /// Axial bar–bar joint stiffness for segments of the wanted length, `E_s A_s / L` (N/mm)
     /// (Eq. 13); the bond interface gets `K` times this (SPEC §3.3).
     pub fn joint_axial_stiffness_n_per_mm(&self) -> f64 {
         self.e_mpa() * self.steel_area_mm2() / self.segment_length_mm
@@ -66,27 +66,27 @@ impl Reinforcement {
 }
 
 impl Concrete {
-    /// Contact Young's modulus `E_c` [MPa].
+    /// Contact Young's modulus `E_c` (MPa).
     pub fn e_mpa(&self) -> f64 {
         self.e_gpa * 1000.0
     }
 
-    /// Plane-stress normal modulus `E' = E_c/(1−ν_c²)` [MPa] (Eq. 6).
+    /// Plane-stress normal modulus `E' = E_c/(1−ν_c²)` (MPa) (Eq. 6).
     pub fn normal_modulus_mpa(&self) -> f64 {
         self.e_mpa() / (1.0 - self.poisson * self.poisson)
     }
 
-    /// Shear modulus `E'' = E_c/(2(1+ν_c))` [MPa] (Eq. 7).
+    /// Shear modulus `E'' = E_c/(2(1+ν_c))` (MPa) (Eq. 7).
     pub fn shear_modulus_mpa(&self) -> f64 {
         self.e_mpa() / (2.0 * (1.0 + self.poisson))
     }
 
-    /// Contact tensile fracture energy `G_ft^c` [N/mm] (1 N/m = 1e-3 N/mm).
+    /// Contact tensile fracture energy `G_ft^c` (N/mm) (1 N/m = 1e-3 N/mm).
     pub fn gf_tension_n_per_mm(&self) -> f64 {
         self.gf_tension_n_per_m * 1e-3
     }
 
-    /// Contact shear fracture energy `G_ct^c` [N/mm].
+    /// Contact shear fracture energy `G_ct^c` (N/mm).
     pub fn gf_shear_n_per_mm(&self) -> f64 {
         self.gf_shear_n_per_m * 1e-3
     }
@@ -105,8 +105,12 @@ impl AggregateClass {
     /// `area fraction = content / density`: the content (kg of aggregate per m³ of concrete) divided
     /// by the particle density is the volume fraction of the aggregate, and by the principle of
     /// Delesse (1847) — the basic result of stereology — the expected area fraction of a phase on a
-    /// random plane section equals its volume fraction. The 2D model is such a section [decided,
-    /// SPEC §4 step 1]. `None` when the class gives neither or both (validation rejects that).
+    /// random plane section equals its volume fraction. The 2D model is such a section (decided;
+    /// SPEC §4 step 1). `None` when the class gives neither or both (validation rejects that).
+    ///
+    /// Caveat: applied to the paper's contents (568.5 + 1326.5 kg/m³ for the Bosco beams) the rule
+    /// gives far more aggregates than the paper's counts (≈ 1350 instead of ≈ 500), so the shipped
+    /// scenarios give area fractions instead; their headers explain the numbers.
     pub fn target_area_fraction(&self) -> Option<f64> {
         match (self.area_fraction, self.content_kg_per_m3) {
             (Some(f), None) => Some(f),
@@ -115,8 +119,8 @@ impl AggregateClass {
         }
     }
 
-    /// Mean area of one disc of the class, diameters uniform in `[d_min, d_max]` (SPEC §4):
-    /// `π/4 · E[d²] = π/4 · (d_max³ − d_min³) / (3 (d_max − d_min))` [mm²].
+    /// Mean area of one disc of the class, diameters uniform in `d_min … d_max` (SPEC §4):
+    /// `π/4 · E[d²] = π/4 · (d_max³ − d_min³) / (3 (d_max − d_min))` (mm²).
     pub fn mean_disc_area_mm2(&self) -> f64 {
         mean_disc_area(self.min_diameter_mm, self.max_diameter_mm)
     }
@@ -128,7 +132,7 @@ pub fn content_to_area_fraction(content_kg_per_m3: f64, density_kg_per_m3: f64) 
     content_kg_per_m3 / density_kg_per_m3
 }
 
-/// Mean disc area for diameters uniform in `[a, b]`; `π a²/4` when the range is a point.
+/// Mean disc area for diameters uniform in `a … b`; `π a²/4` when the range is a point.
 pub fn mean_disc_area(a: f64, b: f64) -> f64 {
     let mean_d2 = if (b - a).abs() <= 1e-12 * b.abs().max(1.0) {
         a * a
@@ -156,7 +160,7 @@ impl LoadingKind {
 }
 
 impl Scenario {
-    /// Area of the specimen face `length × depth` [mm²] (the notch not subtracted).
+    /// Area of the specimen face `length × depth` (mm²) (the notch not subtracted).
     pub fn specimen_area_mm2(&self) -> f64 {
         self.specimen.length_mm * self.specimen.depth_mm
     }

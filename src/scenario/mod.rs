@@ -2,6 +2,13 @@
 //!
 //! Names at the boundary carry their unit. [`Scenario::load`] parses and validates a file;
 //! [`Scenario::from_toml_str`] does the same for text (the `path` is only used in messages).
+//!
+//! * `validate`: every field checked; errors name the file, the dotted TOML field path, the value
+//!   and what is allowed ([`ScenarioError::Invalid`]). Parse errors (unknown keys, missing fields,
+//!   wrong types, bad TOML) carry the dotted path too when it can be recovered (`location`).
+//! * [`Scenario::packing_spec`], [`Scenario::plate_specs`]: the packing generator's input.
+//! * `derived`: steel area, second moment, τ_max, contact moduli and unit conversions.
+//! * [`Scenario::describe`]: the summary printed by `rcdem check`.
 
 mod derived;
 mod describe;
