@@ -95,6 +95,8 @@ pub struct Interaction {
     pub damage_lock: f64,
     /// Last response (of the trial state).
     pub response: Response,
+    /// Stored energy of the committed state (N·mm).
+    pub committed_stored: f64,
 }
 
 impl Interaction {
@@ -111,6 +113,7 @@ impl Interaction {
             trial,
             damage_lock: 0.0,
             response,
+            committed_stored: 0.0,
         }
     }
 
@@ -118,11 +121,8 @@ impl Interaction {
     /// running maximum over the step (when `lock` is set). Stores the trial state.
     pub fn evaluate(&mut self, d: &[f64; 6], lock: bool) -> &Response {
         let rel = self.kin.relative(d);
-        let mut h = self.committed;
-        if lock {
-            h.damage = h.damage.max(self.damage_lock);
-        }
-        let (r, t) = self.law.respond(&h, rel);
+        let d_min = if lock { self.damage_lock } else { 0.0 };
+        let (r, t) = self.law.respond_locked(&self.committed, rel, d_min);
         if lock {
             self.damage_lock = self.damage_lock.max(t.damage);
         }
@@ -134,6 +134,7 @@ impl Interaction {
     /// Accept the trial state as converged.
     pub fn commit(&mut self) {
         self.committed = self.trial;
+        self.committed_stored = self.response.stored;
         self.damage_lock = self.committed.damage;
     }
 
@@ -141,6 +142,18 @@ impl Interaction {
     pub fn rollback(&mut self) {
         self.trial = self.committed;
         self.damage_lock = self.committed.damage;
+    }
+
+    /// Energy dissipated by this interaction between its committed state and the trial
+    /// relative displacement `rel` (contact-level dissipation, SPEC §5), as booked by its law
+    /// (damage work, friction and plastic work).
+    ///
+    /// Decision: SPEC §5 writes the secant form `½(F_0 Δδ − ΔF δ_0)`; it equals the law's booking
+    /// on a loading envelope but gives a spurious dissipation where a crack closes (the secant
+    /// changes at the closure kink), which dissipation control then "follows" into compression.
+    pub fn step_dissipation(&self, rel: crate::law::Rel) -> f64 {
+        let (_, t) = self.law.respond_locked(&self.committed, rel, self.damage_lock);
+        t.dissipated() - self.committed.dissipated()
     }
 
     /// Element force vector of the trial state.

@@ -90,8 +90,14 @@ pub enum Law {
 impl Law {
     /// Response and new history for relative displacement `rel`, starting from history `h`.
     pub fn respond(&self, h: &History, rel: Rel) -> (Response, History) {
+        self.respond_locked(h, rel, 0.0)
+    }
+
+    /// As [`Law::respond`] with the damage held at least at `d_min` (the step's damage lock,
+    /// SPEC §5); the damage growth from `h` to the result is booked as dissipation.
+    pub fn respond_locked(&self, h: &History, rel: Rel, d_min: f64) -> (Response, History) {
         match self {
-            Law::MohrCoulomb(l) => l.respond(h, rel),
+            Law::MohrCoulomb(l) => l.respond_locked(h, rel, d_min),
             Law::ElastoPlastic(l) => l.respond(h, rel),
             Law::Elastic(l) => l.respond(h, rel),
         }
@@ -103,6 +109,18 @@ impl Law {
             Law::MohrCoulomb(l) => [l.kn, l.ks, 0.0],
             Law::ElastoPlastic(l) => l.k,
             Law::Elastic(l) => l.k,
+        }
+    }
+
+    /// Displacement scale of each component (elastic limits), for finite differences.
+    pub fn scale(&self) -> [f64; 3] {
+        match self {
+            Law::MohrCoulomb(l) => [l.un(), l.us(), 1.0],
+            Law::ElastoPlastic(l) => {
+                let a = if l.f_max.is_finite() { l.f_max / l.k[0] } else { 1.0 };
+                [a, a, a]
+            }
+            Law::Elastic(_) => [1.0; 3],
         }
     }
 

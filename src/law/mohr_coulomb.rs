@@ -67,6 +67,11 @@ impl MohrCoulomb {
 
     /// SPEC §3.1 steps 1–7, from the converged history `h`.
     pub fn respond(&self, h: &History, rel: Rel) -> (Response, History) {
+        self.respond_locked(h, rel, 0.0)
+    }
+
+    /// As [`MohrCoulomb::respond`] with the damage held at least at `d_min`.
+    pub fn respond_locked(&self, h: &History, rel: Rel, d_min: f64) -> (Response, History) {
         let (dn, ds) = (rel[0], rel[1]);
         let (kn, ks, mu) = (self.kn, self.ks, self.mu);
         // 1. compression carried
@@ -79,7 +84,7 @@ impl MohrCoulomb {
         let kappa_s = h.kappa_s.max(e_s);
         let d2 = self.shear.damage(ks, kappa_s);
         // 4. one damage, never decreasing
-        let d = h.damage.max(d1).max(d2);
+        let d = h.damage.max(d1).max(d2).max(d_min);
         // 5. normal force: cracks close, compression never damages
         let f_n = if dn > 0.0 { (1.0 - d) * kn * dn } else { kn * dn };
         // 6. friction slip returned radially from the converged slip
@@ -102,6 +107,22 @@ impl MohrCoulomb {
         };
         let dd = d - h.damage;
         let y_mid = 0.5 * (release(h.rel[0], h.rel[1], h.slip) + release(dn, ds, slip));
+        // Damage driven along one envelope from a state damaged by that same envelope: the
+        // envelope part is booked exactly (Ψ(κ) = ∫F_env − ½F_env κ), the other part's energy
+        // release by the midpoint rule. Otherwise the midpoint rule on the whole release rate.
+        let shear_mid = 0.5
+            * (0.5 * ks * (h.rel[1].powi(2) - (h.rel[1] - h.slip).powi(2))
+                + 0.5 * ks * (ds * ds - (ds - slip).powi(2)));
+        let normal_mid = 0.5 * (0.5 * kn * h.rel[0].max(0.0).powi(2) + 0.5 * kn * dn.max(0.0).powi(2));
+        let damage_work = if dd <= 0.0 {
+            0.0
+        } else if d == d1 && h.damage <= self.tension.damage(kn, h.kappa_n) {
+            self.tension.dissipated(kn, kappa_n) - self.tension.dissipated(kn, h.kappa_n) + dd * shear_mid
+        } else if d == d2 && n_comp == 0.0 && h.slip == 0.0 && h.damage <= self.shear.damage(ks, h.kappa_s) {
+            self.shear.dissipated(ks, kappa_s) - self.shear.dissipated(ks, h.kappa_s) + dd * normal_mid
+        } else {
+            dd * y_mid
+        };
         let friction_work = limit * (slip - h.slip).abs() * if n_comp > 0.0 { d } else { 0.0 };
         let stored = 0.5 * kn * if dn > 0.0 { (1.0 - d) * dn * dn } else { dn * dn }
             + 0.5 * (1.0 - d) * ks * ds * ds
@@ -114,7 +135,7 @@ impl MohrCoulomb {
             kappa_s,
             damage: d,
             slip,
-            dissipated_damage: h.dissipated_damage + dd * y_mid,
+            dissipated_damage: h.dissipated_damage + damage_work,
             dissipated_friction: h.dissipated_friction + friction_work,
             mode_one: if dd > 0.0 { d1 >= d2 } else { h.mode_one },
             ..*h

@@ -49,6 +49,29 @@ impl Softening {
         }
     }
 
+    /// Work of the softening branch up to `w`: `∫₀^w φ`.
+    pub fn work(&self, w: f64) -> f64 {
+        let (w1, wc) = (self.w1(), self.wc());
+        let w = w.clamp(0.0, wc);
+        if w <= w1 {
+            0.5 * (self.s0 + self.phi(w)) * w
+        } else {
+            0.5 * (self.s0 + self.phi(w1)) * w1 + 0.5 * (self.phi(w1) + self.phi(w)) * (w - w1)
+        }
+    }
+
+    /// Energy dissipated by a monotonic path on the envelope to `kappa` (spring `k`):
+    /// `½ k u0² + ∫₀^{κ−u0} φ − ½ φ(κ − u0) κ` (path-following.md §1.5.2), 0 while elastic.
+    pub fn dissipated(&self, k: f64, kappa: f64) -> f64 {
+        let u0 = self.s0 / k;
+        if kappa <= u0 {
+            0.0
+        } else {
+            let w = kappa - u0;
+            0.5 * self.s0 * u0 + self.work(w) - 0.5 * self.phi(w) * kappa
+        }
+    }
+
     /// Secant damage for the largest displacement reached `kappa` on a spring of stiffness `k`
     /// whose elastic limit is `u0 = S0/k`: `D = 1 − φ(κ − u0)/(k κ)` (0 while `κ ≤ u0`).
     pub fn damage(&self, k: f64, kappa: f64) -> f64 {

@@ -5,7 +5,30 @@
 //! [`Packing`], a purely geometric description that `model` turns into bodies and interactions.
 //! Deterministic: the same spec (seed included) gives the same packing bit for bit.
 
+mod aggregate;
+mod compact;
+mod contacts;
+mod filler;
+mod geometry;
+mod grid;
+mod pairs;
+pub mod plates;
+pub mod reinforcement;
+mod relax;
+pub mod summary;
+mod triangulation;
+mod tuning;
+mod validate;
+
+pub use reinforcement::{segment_count, unattached_segments, UnattachedSegment};
+pub use summary::{coordination, max_overlap_ratio, summarize, PackingSummary};
+pub use tuning::PackingTuning;
+
+use crate::error::PackingError;
+use rand::rngs::ChaCha8Rng;
+use rand::SeedableRng;
 use serde::Serialize;
+use std::time::Instant;
 
 /// What to generate. Lengths in mm; the specimen's lower-left corner is the origin.
 #[derive(Debug, Clone, PartialEq)]
@@ -136,4 +159,130 @@ pub struct Packing {
     /// Plate–particle ties `(plate, particle)`.
     pub ties: Vec<(usize, usize)>,
 }
-pub fn generate(_spec: &PackingSpec) -> Result<Packing, crate::error::PackingError> { Err(crate::error::PackingError::Impossible("not yet".into())) }
+
+/// Generate the assembly of a spec with the default [`PackingTuning`] (SPEC §4).
+///
+/// Stages, one module each: aggregates by random sequential insertion (`aggregate`), fillers
+/// placed at a reduced radius (`filler`) and compacted (`compact`, `relax`), the contact
+/// network (`contacts`), bar segments and interfaces ([`reinforcement`]), plates and ties
+/// ([`plates`]). Particles are numbered aggregates first (largest class first, in insertion
+/// order), then fillers in placement order.
+///
+/// Deterministic: the seed drives one `ChaCha8Rng`, every loop runs in a fixed order and no
+/// hash map is iterated, so the same spec gives the same `Packing` bit for bit.
+pub fn generate(spec: &PackingSpec) -> Result<Packing, PackingError> {
+    generate_with(spec, &PackingTuning::default()).map(|(p, _)| p)
+}
+
+/// How a generation went: the choices made on the way and the time per stage.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GenerationReport {
+    /// Shrink `b` of the filler placement radius finally used (0.085 unless lowered for a
+    /// crystalline fill).
+    pub filler_shrink: f64,
+    /// Filler placements run (more than 1 when the shrink was lowered).
+    pub fills: usize,
+    pub relax_iterations: usize,
+    /// Verlet-list builds of the relaxation.
+    pub relax_rebuilds: usize,
+    /// Largest pair overlap ratio when the relaxation ended.
+    pub relaxed_max_overlap: f64,
+    /// Fillers taken out because they stayed jammed above the overlap tolerance.
+    pub removed_jammed: usize,
+    /// Fillers removed for having fewer than 3 contacts.
+    pub removed_rattlers: usize,
+    /// Fillers removed as islands not connected to the main network.
+    pub removed_islands: usize,
+    /// Contacts added to aggregates with fewer than 3.
+    pub aggregate_top_ups: usize,
+    /// Contacts added to join islands holding aggregates.
+    pub bridges: usize,
+    /// Triangulation rounds of the contact stage.
+    pub contact_rounds: usize,
+    pub aggregates_s: f64,
+    /// Filler placement and compaction together; `fill_s` of it is placement.
+    pub fillers_s: f64,
+    pub fill_s: f64,
+    pub contacts_s: f64,
+    pub bars_and_plates_s: f64,
+}
+
+/// [`generate`] with explicit knobs; also returns a [`GenerationReport`].
+pub fn generate_with(
+    spec: &PackingSpec,
+    tuning: &PackingTuning,
+) -> Result<(Packing, GenerationReport), PackingError> {
+    validate::check(spec, tuning)?;
+    let domain = geometry::Domain::new(spec);
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
+    let r_f = 0.5 * spec.filler_diameter_mm;
+    let t0 = Instant::now();
+    let estimate = (domain.area() / (std::f64::consts::PI * r_f * r_f)) as usize + 16;
+    let mut aggs = grid::DiscSet::new(domain.length, domain.depth, 2.0 * r_f, estimate);
+    aggregate::insert_aggregates(&spec.aggregates, &domain, tuning, &mut rng, &mut aggs)?;
+    let t1 = Instant::now();
+    let packed = compact::compact(&domain, &aggs, r_f, tuning, &mut rng)?;
+    let t2 = Instant::now();
+    let is_aggregate: Vec<bool> = (0..packed.x.len())
+        .map(|k| k < packed.n_aggregates)
+        .collect();
+    let net = contacts::build_network(
+        &contacts::ContactInput {
+            x: &packed.x,
+            y: &packed.y,
+            r: &packed.r,
+            is_aggregate: &is_aggregate,
+            gap_factor: spec.contact_gap_factor,
+            min_contacts: tuning.min_contacts,
+        },
+        &domain,
+    )?;
+    let particles: Vec<Particle> = net
+        .kept
+        .iter()
+        .map(|&k| Particle {
+            x: packed.x[k],
+            y: packed.y[k],
+            r: packed.r[k],
+            kind: if is_aggregate[k] {
+                ParticleKind::Aggregate
+            } else {
+                ParticleKind::Filler
+            },
+        })
+        .collect();
+    let t3 = Instant::now();
+    let (segments, joints) = reinforcement::segments_and_joints(&spec.bars);
+    let interfaces = reinforcement::interfaces(&spec.bars, &particles)?;
+    let plates = plates::plates(&spec.plates, spec.depth_mm);
+    let ties = plates::ties(&plates, &particles, spec.filler_diameter_mm)?;
+    let t4 = Instant::now();
+    let report = GenerationReport {
+        filler_shrink: packed.shrink,
+        fills: packed.fills,
+        relax_iterations: packed.relax_iterations,
+        relaxed_max_overlap: packed.max_overlap,
+        relax_rebuilds: packed.relax_rebuilds,
+        removed_jammed: packed.removed_jammed,
+        removed_rattlers: net.removed_rattlers,
+        removed_islands: net.removed_islands,
+        aggregate_top_ups: net.aggregate_top_ups,
+        bridges: net.bridges,
+        contact_rounds: net.rounds,
+        aggregates_s: (t1 - t0).as_secs_f64(),
+        fillers_s: (t2 - t1).as_secs_f64(),
+        fill_s: packed.fill_s,
+        contacts_s: (t3 - t2).as_secs_f64(),
+        bars_and_plates_s: (t4 - t3).as_secs_f64(),
+    };
+    let packing = Packing {
+        particles,
+        contacts: net.contacts,
+        segments,
+        joints,
+        interfaces,
+        plates,
+        ties,
+    };
+    Ok((packing, report))
+}

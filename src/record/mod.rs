@@ -1,1 +1,120 @@
-//! (in progress)
+//! Per-step records (SPEC §8 `curve.csv`) and the run summary (`summary.json`).
+//!
+//! The curve is written and flushed row by row as the run goes, so a killed run keeps its curve.
+
+use serde::Serialize;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+/// One converged step (or explicit increment). Units as in the column names.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct StepRecord {
+    pub step: usize,
+    /// Constraint of the step: load_point, cmod, local, dissipation (explicit: displacement).
+    pub control: String,
+    pub load_kn: f64,
+    pub deflection_mm: f64,
+    pub cmod_mm: f64,
+    pub external_work_j: f64,
+    pub stored_j: f64,
+    pub dissipated_j: f64,
+    /// `(W − E − D)/W`.
+    pub energy_error: f64,
+    pub damaged_contacts: usize,
+    pub broken_contacts: usize,
+    pub yielded_joints: usize,
+    /// Iterations (implicit) or cycles (explicit) of the step.
+    pub iterations: usize,
+    /// Factorizations so far.
+    pub factorizations: usize,
+    /// Final residual relative to the reference force.
+    pub residual: f64,
+    /// 1 when the load-point deflection decreased while the load decreased and the control grew.
+    pub snap_back: u8,
+    /// Kinetic energy (explicit solver; 0 for the implicit one).
+    pub kinetic_j: f64,
+    /// Size of the step in its control quantity.
+    pub step_size: f64,
+}
+
+/// Writes `curve.csv` row by row, flushing each row.
+pub struct CurveWriter {
+    w: csv::Writer<BufWriter<File>>,
+}
+
+impl CurveWriter {
+    /// Create (truncate) the file and write the header.
+    pub fn create(path: &Path) -> std::io::Result<CurveWriter> {
+        let f = File::create(path)?;
+        let w = csv::WriterBuilder::new().has_headers(true).from_writer(BufWriter::new(f));
+        Ok(CurveWriter { w })
+    }
+
+    /// Append one row and flush it to disk.
+    pub fn push(&mut self, r: &StepRecord) -> std::io::Result<()> {
+        self.w.serialize(r).map_err(std::io::Error::other)?;
+        self.w.flush()?;
+        Ok(())
+    }
+}
+
+/// The run summary (SPEC §8 `summary.json`).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Summary {
+    pub scenario: String,
+    pub solver: String,
+    pub seed: u64,
+    pub particles: usize,
+    pub bar_segments: usize,
+    pub contacts: usize,
+    pub dofs: usize,
+    pub steps: usize,
+    pub iterations: usize,
+    pub factorizations: usize,
+    pub peak_load_kn: f64,
+    pub deflection_at_peak_mm: f64,
+    pub initial_stiffness_kn_per_mm: f64,
+    pub dissipated_j: f64,
+    pub max_abs_energy_error: f64,
+    pub snap_back_steps: usize,
+    pub completed: bool,
+    pub stop_reason: String,
+    pub wall_s: f64,
+    pub rcdem_version: String,
+    /// Seconds spent per phase: assembly, factorization, solves, law updates (implicit).
+    pub time_assembly_s: f64,
+    pub time_factorization_s: f64,
+    pub time_solve_s: f64,
+    pub time_laws_s: f64,
+}
+
+impl Summary {
+    /// Peak, deflection at peak, initial stiffness, dissipation and snap-back count from records.
+    pub fn fill_from_records(&mut self, records: &[StepRecord]) {
+        self.steps = records.len();
+        self.iterations = records.iter().map(|r| r.iterations).sum();
+        if let Some(p) = records.iter().max_by(|a, b| a.load_kn.total_cmp(&b.load_kn)) {
+            self.peak_load_kn = p.load_kn;
+            self.deflection_at_peak_mm = p.deflection_mm;
+        }
+        if let Some(first) = records.iter().find(|r| r.deflection_mm.abs() > 0.0) {
+            self.initial_stiffness_kn_per_mm = first.load_kn / first.deflection_mm;
+        }
+        if let Some(last) = records.last() {
+            self.dissipated_j = last.dissipated_j;
+            self.factorizations = last.factorizations;
+        }
+        self.max_abs_energy_error = records.iter().map(|r| r.energy_error.abs()).fold(0.0, f64::max);
+        self.snap_back_steps = records.iter().filter(|r| r.snap_back == 1).count();
+        self.rcdem_version = env!("CARGO_PKG_VERSION").to_string();
+    }
+
+    /// Write as pretty JSON.
+    pub fn write(&self, path: &Path) -> std::io::Result<()> {
+        let mut f = BufWriter::new(File::create(path)?);
+        serde_json::to_writer_pretty(&mut f, self).map_err(std::io::Error::other)?;
+        f.write_all(b"\n")?;
+        f.flush()
+    }
+}

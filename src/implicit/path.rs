@@ -1,0 +1,701 @@
+//! The path-following loop (SPEC §5): steps of secant modified Newton with a constraint, two
+//! solves per iteration with one factor, Anderson acceleration, step control with rejection and
+//! halving, control switching, the energy audit and per-step records.
+
+use super::anderson::Anderson;
+use super::constraint::{most_damaged_opening, Constraint, ControlKind};
+use crate::error::SolverError;
+use crate::interaction::Kind;
+use crate::law::Law;
+use crate::model::Model;
+use crate::record::StepRecord;
+use crate::scenario::{Control, LoadingKind, Scenario};
+use crate::system::System;
+use faer::Par;
+use std::time::Instant;
+
+/// Solver settings (defaults documented on [`crate::scenario::SolverParams`]).
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Requested control (`Auto` switches, SPEC §5).
+    pub control: Control,
+    /// The displacement-type control of `auto`: CMOD for three-point bending, else load point.
+    pub base: ControlKind,
+    pub tolerance: f64,
+    pub max_iterations: usize,
+    pub n_opt: usize,
+    pub max_new_damaged: usize,
+    pub max_damage_increment: f64,
+    pub max_steps: usize,
+    pub max_deflection: f64,
+    pub min_load_fraction: f64,
+    /// Halvings of a failing step before the control is switched (SPEC: 6).
+    pub max_halvings: usize,
+    /// Anderson memory (0 = plain secant iteration).
+    pub anderson: usize,
+    /// Lock damage at its running maximum within a step (SPEC §5).
+    pub lock_damage: bool,
+    /// Refactor the secant matrix every this many iterations within a step.
+    pub refactor_every: usize,
+    /// The first step goes elastically to this fraction of the first-damage load.
+    pub first_step_fraction: f64,
+    /// Size of the second step relative to the first.
+    pub second_step_ratio: f64,
+    /// Parallelism of the factorization.
+    pub par: Par,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            control: Control::Auto,
+            base: ControlKind::LoadPoint,
+            tolerance: 1e-6,
+            max_iterations: 300,
+            n_opt: 5,
+            max_new_damaged: 10,
+            max_damage_increment: 0.25,
+            max_steps: 2000,
+            max_deflection: f64::INFINITY,
+            min_load_fraction: 0.05,
+            max_halvings: 6,
+            anderson: 5,
+            lock_damage: false,
+            refactor_every: 25,
+            first_step_fraction: 0.9,
+            second_step_ratio: 0.05,
+            par: Par::Seq,
+        }
+    }
+}
+
+impl Settings {
+    /// Settings of a scenario's `[solver]` table.
+    pub fn from_scenario(s: &Scenario, model: &Model) -> Settings {
+        let p = &s.solver;
+        let base = if s.loading.kind == LoadingKind::ThreePoint && model.cmod.is_some() {
+            ControlKind::Cmod
+        } else {
+            ControlKind::LoadPoint
+        };
+        Settings {
+            control: p.control,
+            base,
+            tolerance: p.tolerance,
+            max_iterations: p.max_iterations,
+            n_opt: p.n_opt,
+            max_new_damaged: p.max_new_damaged,
+            max_damage_increment: p.max_damage_increment,
+            max_steps: p.max_steps,
+            max_deflection: p.max_deflection_mm,
+            min_load_fraction: p.min_load_fraction,
+            ..Settings::default()
+        }
+    }
+}
+
+/// Receives every converged step as it is accepted (writes files as the run goes).
+pub trait Observer {
+    /// Called after each accepted step; `u` is the converged displacement vector.
+    fn on_step(&mut self, model: &Model, u: &[f64], record: &StepRecord, new_peak: bool) -> Result<(), SolverError>;
+}
+
+/// An observer that keeps nothing (tests keep the records of [`Outcome`]).
+pub struct NoObserver;
+
+impl Observer for NoObserver {
+    fn on_step(&mut self, _: &Model, _: &[f64], _: &StepRecord, _: bool) -> Result<(), SolverError> {
+        Ok(())
+    }
+}
+
+/// Seconds per phase.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Timings {
+    pub assembly: f64,
+    pub factorization: f64,
+    pub solve: f64,
+    pub laws: f64,
+}
+
+/// Result of a run: the records, the final state, and how it ended.
+#[derive(Debug)]
+pub struct Outcome {
+    pub records: Vec<StepRecord>,
+    pub u: Vec<f64>,
+    pub load: f64,
+    /// True when a stop criterion of the scenario ended the run (deflection or load drop).
+    pub completed: bool,
+    pub stop_reason: String,
+    /// A solver failure, with everything before it kept.
+    pub failure: Option<SolverError>,
+    pub timings: Timings,
+    pub factorizations: usize,
+}
+
+/// Why a step attempt failed.
+#[derive(Debug)]
+enum StepFailure {
+    NoConvergence(String),
+    Limits(String),
+    Fatal(SolverError),
+}
+
+/// A converged (not yet committed) step.
+struct Converged {
+    iterations: usize,
+    residual: f64,
+}
+
+/// The state carried between steps.
+struct State<'a> {
+    model: &'a mut Model,
+    system: System,
+    s: Settings,
+    n: usize,
+    u: Vec<f64>,
+    lam: f64,
+    f_int: Vec<f64>,
+    r: Vec<f64>,
+    h: Vec<f64>,
+    du_i: Vec<f64>,
+    du_ii: Vec<f64>,
+    /// The factor holds the secant of the committed state of step `factored_at`.
+    factored_at: Option<usize>,
+    f_scale: f64,
+    peak: f64,
+    timings: Timings,
+}
+
+impl<'a> State<'a> {
+    fn evaluate(&mut self, u: &[f64], lock: bool) -> crate::model::Evaluation {
+        let t = Instant::now();
+        let ev = self.model.evaluate(u, lock, &mut self.f_int);
+        self.timings.laws += t.elapsed().as_secs_f64();
+        ev
+    }
+
+    fn factor_current(&mut self) -> Result<(), SolverError> {
+        let t = Instant::now();
+        self.system.assemble(self.model, 1e-6);
+        self.timings.assembly += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        self.system.factorize()?;
+        self.timings.factorization += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        self.du_i.copy_from_slice(&self.model.load);
+        self.system.solve_in_place(&mut self.du_i, 1)?;
+        self.timings.solve += t.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    fn residual_norms(&self) -> (f64, f64) {
+        let (mut t, mut r) = (0.0, 0.0);
+        for (e, v) in self.r.iter().enumerate() {
+            if self.model.dofs.is_rotation(e) {
+                r += v * v;
+            } else {
+                t += v * v;
+            }
+        }
+        (t.sqrt(), r.sqrt())
+    }
+
+    fn f_ref(&self) -> f64 {
+        self.lam.abs().max(self.peak).max(self.f_scale)
+    }
+
+    /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`.
+    fn try_step(&mut self, step: usize, con: &Constraint, dtau: f64, u0: &[f64], lam0: f64) -> Result<Converged, StepFailure> {
+        let n = self.n;
+        if self.factored_at != Some(step) {
+            self.evaluate(u0, false);
+            self.factor_current().map_err(StepFailure::Fatal)?;
+            self.factored_at = Some(step);
+        }
+        self.u.copy_from_slice(u0);
+        self.lam = lam0;
+        let mut aa = Anderson::new(self.s.anderson);
+        let scale_l = {
+            let nrm = self.du_i.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if nrm > 0.0 { nrm } else { 1.0 }
+        };
+        let weights = vec![1.0; n + 1];
+        let gtol_rel = match con.kind() {
+            ControlKind::Dissipation => 1e-8,
+            _ => 1e-10,
+        };
+        let mut last_active = (usize::MAX, usize::MAX);
+        let mut refactored = false;
+        let mut x = vec![0.0; n + 1];
+        let mut f = vec![0.0; n + 1];
+        for it in 0..=self.s.max_iterations {
+            let u = std::mem::take(&mut self.u);
+            let ev = self.evaluate(&u, self.s.lock_damage);
+            self.u = u;
+            for e in 0..n {
+                self.r[e] = self.lam * self.model.load[e] - self.f_int[e];
+            }
+            let c = con.value_and_gradient(self.model, &self.u, u0, &mut self.h);
+            let g = c - dtau;
+            let (rt, rr) = self.residual_norms();
+            let fref = self.f_ref();
+            let res = rt.max(rr / self.model.mean_radius) / fref;
+            if !res.is_finite() || !g.is_finite() {
+                return Err(StepFailure::NoConvergence(format!("non-finite residual at iteration {it}")));
+            }
+            let active = (ev.damaging, ev.slipping);
+            if it > 0
+                && rt <= self.s.tolerance * fref
+                && rr <= self.s.tolerance * fref * self.model.mean_radius
+                && g.abs() <= gtol_rel * dtau.abs().max(f64::MIN_POSITIVE)
+                && active == last_active
+            {
+                return Ok(Converged { iterations: it, residual: res });
+            }
+            last_active = active;
+            if it == self.s.max_iterations {
+                break;
+            }
+            if res > 1e8 {
+                return Err(StepFailure::NoConvergence(format!("residual diverged ({res:.3e} F_ref) at iteration {it}")));
+            }
+            if it > 0 && it % self.s.refactor_every == 0 && !refactored {
+                // poor contraction: refactor with the secant of the current iterate
+                self.factor_current().map_err(StepFailure::Fatal)?;
+                self.factored_at = None;
+                refactored = true;
+                aa.reset();
+            }
+            let t = Instant::now();
+            self.du_ii.copy_from_slice(&self.r);
+            self.system.solve_in_place(&mut self.du_ii, 1).map_err(|e| StepFailure::Fatal(e.into()))?;
+            self.timings.solve += t.elapsed().as_secs_f64();
+            let den: f64 = self.h.iter().zip(&self.du_i).map(|(a, b)| a * b).sum();
+            let num: f64 = g + self.h.iter().zip(&self.du_ii).map(|(a, b)| a * b).sum::<f64>();
+            let hnorm = self.h.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let dnorm = self.du_i.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            if den.abs() <= 1e-14 * hnorm * dnorm || hnorm == 0.0 {
+                return Err(StepFailure::NoConvergence(format!(
+                    "{} constraint is singular (h·K⁻¹f̂ = {den:.3e}) at iteration {it}",
+                    con.kind().name()
+                )));
+            }
+            let dl = -num / den;
+            for e in 0..n {
+                x[e] = self.u[e];
+                f[e] = self.du_ii[e] + dl * self.du_i[e];
+            }
+            x[n] = self.lam * scale_l;
+            f[n] = dl * scale_l;
+            let next = aa.next(&x, &f, &weights);
+            self.u.copy_from_slice(&next[..n]);
+            self.lam = next[n] / scale_l;
+        }
+        Err(StepFailure::NoConvergence(format!(
+            "no convergence within {} iterations",
+            self.s.max_iterations
+        )))
+    }
+
+    /// Step limits on new damage (SPEC §5).
+    fn check_limits(&self) -> Result<(), StepFailure> {
+        let mut new_damaged = 0;
+        for (k, i) in self.model.interactions.iter().enumerate() {
+            let (d0, d1) = (i.committed.damage, i.trial.damage);
+            if d0 == 0.0 && d1 > 0.0 {
+                new_damaged += 1;
+            }
+            if d1 - d0 > self.s.max_damage_increment {
+                return Err(StepFailure::Limits(format!("damage of interaction {k} grew by {:.3}", d1 - d0)));
+            }
+            if d0 == 0.0 && d1 >= 0.999 {
+                return Err(StepFailure::Limits(format!("interaction {k} went from intact to broken")));
+            }
+        }
+        if new_damaged > self.s.max_new_damaged {
+            return Err(StepFailure::Limits(format!("{new_damaged} contacts newly damaged")));
+        }
+        Ok(())
+    }
+}
+
+/// Load per unit `f̂` at which the first interaction reaches its elastic limit, from the linear
+/// response `u1` to `f̂` (the model is evaluated at `u1`).
+fn first_damage_load(model: &Model) -> f64 {
+    let mut lam = f64::INFINITY;
+    for i in &model.interactions {
+        let f = i.response.force;
+        match &i.law {
+            Law::MohrCoulomb(l) => {
+                if f[0] > 0.0 {
+                    lam = lam.min(l.tension.s0 / f[0]);
+                }
+                let n = (-f[0]).max(0.0);
+                // shear onset C0 + μN grows with the load: solve |F_s| λ = C0 + μ N λ
+                let excess = f[1].abs() - l.mu * n;
+                if excess > 0.0 {
+                    lam = lam.min(l.shear.s0 / excess);
+                }
+            }
+            Law::ElastoPlastic(l) => {
+                if f[0].abs() > 0.0 && l.f_max.is_finite() {
+                    lam = lam.min(l.f_max / f[0].abs());
+                }
+            }
+            Law::Elastic(_) => {}
+        }
+    }
+    lam
+}
+
+/// Follow the load path of `model` (SPEC §5). Everything is reported to `obs` as it converges;
+/// a failure is returned inside the [`Outcome`] with all records before it.
+pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Result<Outcome, SolverError> {
+    model.check_support()?;
+    let n = model.n_eq();
+    let system = System::new(model, settings.par)?;
+    let mut st = State {
+        model,
+        system,
+        s: settings.clone(),
+        n,
+        u: vec![0.0; n],
+        lam: 0.0,
+        f_int: vec![0.0; n],
+        r: vec![0.0; n],
+        h: vec![0.0; n],
+        du_i: vec![0.0; n],
+        du_ii: vec![0.0; n],
+        factored_at: None,
+        f_scale: 0.0,
+        peak: 0.0,
+        timings: Timings::default(),
+    };
+    // force scale: a thousandth of the mean contact strength
+    let strengths: Vec<f64> = st
+        .model
+        .interactions
+        .iter()
+        .filter_map(|i| match &i.law {
+            Law::MohrCoulomb(l) => Some(l.tension.s0),
+            _ => None,
+        })
+        .collect();
+    st.f_scale = if strengths.is_empty() {
+        1e-3
+    } else {
+        1e-3 * strengths.iter().sum::<f64>() / strengths.len() as f64
+    };
+    let mean_g = {
+        let g: Vec<f64> = st
+            .model
+            .interactions
+            .iter()
+            .filter_map(|i| match &i.law {
+                Law::MohrCoulomb(l) => Some(l.tension.g),
+                _ => None,
+            })
+            .collect();
+        if g.is_empty() { 1.0 } else { g.iter().sum::<f64>() / g.len() as f64 }
+    };
+    // elastic response to f̂, first-damage load
+    let zero = vec![0.0; n];
+    st.evaluate(&zero, false);
+    st.factor_current()?;
+    st.factored_at = Some(0);
+    let u1 = st.du_i.clone();
+    st.evaluate(&u1, false);
+    let lam_crit = first_damage_load(st.model);
+    st.evaluate(&zero, false);
+    let lam1 = if lam_crit.is_finite() { settings.first_step_fraction * lam_crit } else { 1.0 };
+    let gauge_rate = |kind: ControlKind, model: &Model| -> f64 {
+        match kind {
+            ControlKind::LoadPoint => model.deflection.value(&u1),
+            ControlKind::Cmod => model.cmod.as_ref().map(|g| g.value(&u1)).unwrap_or(0.0),
+            _ => 0.0,
+        }
+    };
+    let max_disp_step = |kind: ControlKind, model: &Model| (gauge_rate(kind, model) * lam1).abs();
+
+    let auto = settings.control == Control::Auto;
+    let mut current = match settings.control {
+        Control::Auto => settings.base,
+        Control::LoadPoint => ControlKind::LoadPoint,
+        Control::Cmod => ControlKind::Cmod,
+        Control::Local => ControlKind::Local,
+        Control::Dissipation => ControlKind::Dissipation,
+    };
+    if current == ControlKind::Cmod && st.model.cmod.is_none() {
+        return Err(SolverError::Model(crate::error::ModelError::Invalid(
+            "cmod control needs a beam with a CMOD gauge".into(),
+        )));
+    }
+    // the first step is elastic: always a displacement-type control
+    let first_kind = if matches!(current, ControlKind::Cmod) { ControlKind::Cmod } else { ControlKind::LoadPoint };
+    let mut dtau = max_disp_step(first_kind, st.model);
+    let mut first = true;
+
+    let mut records: Vec<StepRecord> = Vec::new();
+    let mut w_ext = 0.0;
+    let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
+    let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
+    let mut rising = 0usize;
+    let mut deflection_peak = 0.0;
+    let mut completed = false;
+    let mut stop_reason = String::from("max_steps reached");
+    let mut failure = None;
+
+    'steps: for step in 1..=settings.max_steps {
+        let u0 = st.u.clone();
+        let lam0 = st.lam;
+        let kind_this = if first { first_kind } else { current };
+        // Attempts: the step's control at Δτ, then (auto) every other usable control at its own
+        // size; all of them halved together, up to `max_halvings` times (SPEC §5 step control).
+        let damaged = st.model.interactions.iter().any(|i| i.committed.damage > 0.0);
+        let mut candidates = vec![(kind_this, dtau)];
+        if auto && !first {
+            for k in [ControlKind::Local, ControlKind::Dissipation, settings.base, ControlKind::LoadPoint, ControlKind::Cmod] {
+                let usable = match k {
+                    ControlKind::Dissipation => damaged,
+                    ControlKind::Cmod => st.model.cmod.is_some(),
+                    _ => true,
+                };
+                if usable && !candidates.iter().any(|c| c.0 == k) {
+                    let size = match k {
+                        ControlKind::LoadPoint => positive(last_incr[0], max_disp_step(k, st.model) * 0.02),
+                        ControlKind::Cmod => positive(last_incr[1], max_disp_step(k, st.model) * 0.02),
+                        ControlKind::Dissipation => positive(last_incr[2], 1e-3 * mean_g),
+                        ControlKind::Local => local_size(st.model),
+                    };
+                    candidates.push((k, size));
+                }
+            }
+        }
+        let mut last_reason = String::new();
+        let mut accepted = None;
+        'levels: for level in 0..=settings.max_halvings {
+            let f = 0.5f64.powi(level as i32);
+            for &(kind, size0) in &candidates {
+                let size = size0 * f;
+                let con = match kind {
+                    ControlKind::LoadPoint => Constraint::gauge(kind, &st.model.deflection, n),
+                    ControlKind::Cmod => match &st.model.cmod {
+                        Some(g) => Constraint::gauge(kind, g, n),
+                        None => continue,
+                    },
+                    ControlKind::Local => match most_damaged_opening(st.model) {
+                        Some(i) => Constraint::local(st.model, i),
+                        None => continue,
+                    },
+                    ControlKind::Dissipation => Constraint::Dissipation,
+                };
+                let attempt = match st.try_step(step, &con, size, &u0, lam0) {
+                    Ok(c) if level < settings.max_halvings && !first => st.check_limits().map(|_| c),
+                    other => other,
+                };
+                match attempt {
+                    Ok(c) => {
+                        accepted = Some((c, kind, size));
+                        break 'levels;
+                    }
+                    Err(StepFailure::Fatal(e)) => {
+                        failure = Some(e);
+                        st.model.rollback();
+                        st.u.copy_from_slice(&u0);
+                        st.lam = lam0;
+                        break 'steps;
+                    }
+                    Err(StepFailure::NoConvergence(m)) | Err(StepFailure::Limits(m)) => {
+                        last_reason = format!("{} step of size {size:.4e}: {m}", kind.name());
+                        if std::env::var_os("RCDEM_TRACE").is_some() {
+                            eprintln!("step {step}: rejected {last_reason}");
+                        }
+                        st.model.rollback();
+                        st.u.copy_from_slice(&u0);
+                        st.lam = lam0;
+                    }
+                }
+            }
+        }
+        let Some((conv, used_kind, used_size)) = accepted else {
+            let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
+            failure = Some(no_convergence(step, lam0, &st, &u0, &last_reason, &tried));
+            break 'steps;
+        };
+        // accept
+        let d_before: f64 = st.model.dissipated().iter().sum();
+        st.model.commit();
+        let dissipated: f64 = st.model.dissipated().iter().sum();
+        let d_step = dissipated - d_before;
+        let du: f64 = st.model.load.iter().zip(st.u.iter().zip(&u0)).map(|(f, (a, b))| f * (a - b)).sum();
+        w_ext += 0.5 * (lam0 + st.lam) * du;
+        let stored: f64 = st.model.interactions.iter().map(|i| i.committed_stored).sum();
+        let defl = st.model.deflection.value(&st.u);
+        let defl0 = st.model.deflection.value(&u0);
+        let cmod = st.model.cmod.as_ref().map(|g| g.value(&st.u)).unwrap_or(0.0);
+        let cmod0 = st.model.cmod.as_ref().map(|g| g.value(&u0)).unwrap_or(0.0);
+        last_incr = [(defl - defl0).abs(), (cmod - cmod0).abs(), d_step.max(0.0), 0.0];
+        let new_peak = st.lam > st.peak;
+        if new_peak {
+            st.peak = st.lam;
+            deflection_peak = defl;
+        }
+        let (damaged, broken, yielded) = counts(st.model);
+        let control_grew = match used_kind {
+            ControlKind::Dissipation => d_step > 0.0,
+            _ => used_size > 0.0,
+        };
+        let snap = defl < defl0 && st.lam < lam0 && control_grew;
+        let energy_error = if w_ext.abs() > 0.0 { (w_ext - stored - dissipated) / w_ext } else { 0.0 };
+        let rec = StepRecord {
+            step,
+            control: used_kind.name().to_string(),
+            load_kn: st.lam * 1e-3,
+            deflection_mm: defl,
+            cmod_mm: cmod,
+            external_work_j: w_ext * 1e-3,
+            stored_j: stored * 1e-3,
+            dissipated_j: dissipated * 1e-3,
+            energy_error,
+            damaged_contacts: damaged,
+            broken_contacts: broken,
+            yielded_joints: yielded,
+            iterations: conv.iterations,
+            factorizations: st.system.factorizations,
+            residual: conv.residual,
+            snap_back: snap as u8,
+            kinetic_j: 0.0,
+            step_size: used_size,
+        };
+        if std::env::var_os("RCDEM_TRACE").is_some() {
+            eprintln!(
+                "step {step} {} size {used_size:.3e}: P {:.4} kN defl {defl:.5} cmod {cmod:.5} it {} dD {:.4e} damaged {damaged}",
+                used_kind.name(),
+                rec.load_kn,
+                conv.iterations,
+                d_step
+            );
+        }
+        obs.on_step(st.model, &st.u, &rec, new_peak)?;
+        records.push(rec);
+        // step control
+        let it = conv.iterations.max(1) as f64;
+        let factor = (settings.n_opt as f64 / it).sqrt().clamp(0.5, 1.5);
+        if first {
+            first = false;
+            dtau = used_size * settings.second_step_ratio;
+        } else {
+            dtau = used_size * factor;
+        }
+        // a fallback control that worked is kept for the next step
+        if used_kind != kind_this {
+            current = used_kind;
+        }
+        // switching (auto)
+        if auto {
+            match current {
+                ControlKind::LoadPoint | ControlKind::Local if settings.base == ControlKind::LoadPoint => {
+                    if hysteresis && st.lam < lam0 {
+                        hysteresis = false;
+                    }
+                    if !hysteresis && d_step > 1e-6 * w_ext.max(f64::MIN_POSITIVE) && d_step > 0.0 {
+                        current = ControlKind::Dissipation;
+                        dtau = d_step;
+                        rising = 0;
+                    }
+                }
+                ControlKind::Dissipation => {
+                    rising = if st.lam > lam0 { rising + 1 } else { 0 };
+                    if rising >= 3 {
+                        current = settings.base;
+                        hysteresis = true;
+                        dtau = positive(last_incr[if current == ControlKind::Cmod { 1 } else { 0 }], max_disp_step(current, st.model) * 0.02);
+                    }
+                }
+                _ => {}
+            }
+        }
+        let cap = match current {
+            ControlKind::LoadPoint | ControlKind::Cmod => max_disp_step(current, st.model).max(f64::MIN_POSITIVE),
+            ControlKind::Dissipation => 50.0 * mean_g,
+            ControlKind::Local => f64::INFINITY,
+        };
+        dtau = dtau.min(cap);
+        // stop criteria
+        if defl.abs() >= settings.max_deflection {
+            completed = true;
+            stop_reason = format!("deflection reached {:.4} mm", settings.max_deflection);
+            break;
+        }
+        if st.peak > 0.0 && st.lam < settings.min_load_fraction * st.peak && defl > deflection_peak {
+            completed = true;
+            stop_reason = format!("load fell below {} of the peak", settings.min_load_fraction);
+            break;
+        }
+    }
+    let factorizations = st.system.factorizations;
+    Ok(Outcome {
+        records,
+        u: st.u.clone(),
+        load: st.lam,
+        completed,
+        stop_reason: if failure.is_some() { "solver failure".into() } else { stop_reason },
+        failure,
+        timings: st.timings,
+        factorizations,
+    })
+}
+
+fn positive(v: f64, fallback: f64) -> f64 {
+    if v > 0.0 && v.is_finite() {
+        v
+    } else {
+        fallback
+    }
+}
+
+/// Local-control step: for an intact contact the opening still left to its tensile limit plus a
+/// fiftieth of its first softening branch (so that the step just crosses the limit and the
+/// iteration does not overshoot into other contacts' strengths); for a damaged one a twentieth of
+/// the first softening branch.
+fn local_size(model: &Model) -> f64 {
+    most_damaged_opening(model)
+        .and_then(|i| {
+            let inter = &model.interactions[i];
+            match &inter.law {
+                Law::MohrCoulomb(l) if inter.committed.damage > 0.0 => Some(0.05 * l.tension.w1()),
+                Law::MohrCoulomb(l) => {
+                    Some((l.un() - inter.committed.rel[0]).max(0.0) + 0.02 * l.tension.w1())
+                }
+                _ => None,
+            }
+        })
+        .unwrap_or(1e-5)
+}
+
+fn counts(model: &Model) -> (usize, usize, usize) {
+    let (mut d, mut b, mut y) = (0, 0, 0);
+    for i in &model.interactions {
+        let h = &i.committed;
+        match i.kind {
+            Kind::ParticleParticle => {
+                d += (h.damage > 0.0) as usize;
+                b += (h.damage >= 0.999) as usize;
+            }
+            Kind::BarBar => y += (h.slip != 0.0) as usize,
+            _ => {}
+        }
+    }
+    (d, b, y)
+}
+
+fn no_convergence(step: usize, lam0: f64, st: &State, u0: &[f64], reason: &str, tried: &[ControlKind]) -> SolverError {
+    let names: Vec<&str> = tried.iter().map(|k| k.name()).collect();
+    SolverError::NoConvergence {
+        step,
+        load_kn: lam0 * 1e-3,
+        deflection_mm: st.model.deflection.value(u0),
+        reason: format!("{reason} (controls tried: {})", names.join(", ")),
+    }
+}

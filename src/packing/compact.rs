@@ -1,0 +1,196 @@
+//! Void elimination as a whole (SPEC §4.2): place fillers at a reduced radius, restore the full
+//! radius, relax all centres, and — only if the relaxation jams above the overlap tolerance —
+//! take out the fillers that stay wedged and relax again.
+//!
+//! The shrink `b` of the placement radius `(1 − b) R_f` is 0.085 (the measured recipe) when
+//! aggregates disorder the fill. Where the fill is crystalline (no or few aggregates: tangent
+//! placement alone then reaches φ ≈ 0.88), inflating would need more room than exists, so the
+//! shrink is lowered until the inflated area fraction is at most
+//! `PackingTuning::target_inflated_fraction` (down to 0: a filler-only block is placed at full
+//! radius and needs no relaxation).
+
+use super::filler::{tangent_fill, FillParams};
+use super::geometry::Domain;
+use super::grid::DiscSet;
+use super::pairs::{overlap_ratio, pairs_within};
+use super::relax::{relax, RelaxParams};
+use super::tuning::PackingTuning;
+use crate::error::PackingError;
+use rand::rngs::ChaCha8Rng;
+use std::f64::consts::PI;
+
+/// The compacted discs: aggregates first (`0..n_aggregates`, unchanged order), then fillers.
+#[derive(Debug, Clone)]
+pub(crate) struct Compacted {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub r: Vec<f64>,
+    pub n_aggregates: usize,
+    /// Shrink `b` finally used for placement.
+    pub shrink: f64,
+    /// Number of fills run (1 unless the shrink was lowered).
+    pub fills: usize,
+    pub relax_iterations: usize,
+    pub relax_rebuilds: usize,
+    /// Wall time of the placement (all fills), s.
+    pub fill_s: f64,
+    /// Fillers taken out because they stayed overlapping (jammed).
+    pub removed_jammed: usize,
+    /// Largest pair overlap ratio at the end.
+    pub max_overlap: f64,
+}
+
+/// Shrink giving an inflated area fraction of `target` if the placed filler fraction
+/// `phi_placed` stays what it was (tangent filling is nearly scale-free).
+fn reduced_shrink(phi_agg: f64, phi_placed: f64, target: f64) -> f64 {
+    let room = target - phi_agg;
+    if room <= phi_placed || phi_placed <= 0.0 {
+        0.0
+    } else {
+        1.0 - (phi_placed / room).sqrt()
+    }
+}
+
+/// Fillers to take out after a jammed relaxation: for each pair still above `tol`, its filler
+/// with the larger summed overlap (or, for two aggregates, the filler most overlapping either).
+fn jammed_fillers(x: &[f64], y: &[f64], r: &[f64], n_agg: usize, tol: f64) -> Vec<bool> {
+    let n = x.len();
+    let pairs: Vec<(usize, usize, f64)> = pairs_within(x, y, r, 0.0)
+        .iter()
+        .map(|&[i, j]| (i as usize, j as usize))
+        .map(|(i, j)| (i, j, overlap_ratio(x, y, r, i, j)))
+        .filter(|&(_, _, o)| o > 0.0)
+        .collect();
+    let mut sum = vec![0.0; n];
+    for &(i, j, o) in &pairs {
+        sum[i] += o;
+        sum[j] += o;
+    }
+    let mut out = vec![false; n];
+    for &(i, j, o) in &pairs {
+        if o <= tol {
+            continue;
+        }
+        let pick = match (i >= n_agg, j >= n_agg) {
+            (true, true) => {
+                if sum[i] >= sum[j] {
+                    Some(i)
+                } else {
+                    Some(j)
+                }
+            }
+            (true, false) => Some(i),
+            (false, true) => Some(j),
+            (false, false) => pairs
+                .iter()
+                .filter(|&&(a, b, _)| a == i || a == j || b == i || b == j)
+                .map(|&(a, b, o2)| (if a == i || a == j { b } else { a }, o2))
+                .filter(|&(f, _)| f >= n_agg)
+                .max_by(|p, q| p.1.total_cmp(&q.1).then(p.0.cmp(&q.0)))
+                .map(|(f, _)| f),
+        };
+        if let Some(k) = pick {
+            out[k] = true;
+        }
+    }
+    out
+}
+
+/// Fill around the aggregates in `aggregates` with fillers of radius `r_f` and compact.
+pub(crate) fn compact(
+    domain: &Domain,
+    aggregates: &DiscSet,
+    r_f: f64,
+    tuning: &PackingTuning,
+    rng: &mut ChaCha8Rng,
+) -> Result<Compacted, PackingError> {
+    let area = domain.area();
+    let n_agg = aggregates.len();
+    let phi_agg: f64 = aggregates.r.iter().map(|r| PI * r * r).sum::<f64>() / area;
+    let mut shrink = if n_agg > 0 { tuning.filler_shrink } else { 0.0 };
+    let mut fills = 0;
+    let t0 = std::time::Instant::now();
+    let discs = loop {
+        fills += 1;
+        let rho = (1.0 - shrink) * r_f;
+        let mut discs = aggregates.clone();
+        let max_count = (1.2 * area / (PI * rho * rho)) as usize + 16;
+        let params = FillParams {
+            rho,
+            jitter: tuning.order_jitter,
+            max_count,
+        };
+        let n_f = tangent_fill(domain, &mut discs, params, rng);
+        let phi_placed = n_f as f64 * PI * rho * rho / area;
+        let phi_inflated = phi_agg + n_f as f64 * PI * r_f * r_f / area;
+        if shrink == 0.0 || phi_inflated <= tuning.max_inflated_fraction || fills >= 3 {
+            break discs;
+        }
+        let lower = reduced_shrink(phi_agg, phi_placed, tuning.target_inflated_fraction);
+        shrink = if lower < 0.005 { 0.0 } else { lower.min(shrink) };
+    };
+    let fill_s = t0.elapsed().as_secs_f64();
+    let (mut x, mut y, mut r) = (discs.x, discs.y, discs.r);
+    for rk in r.iter_mut().skip(n_agg) {
+        *rk = r_f;
+    }
+    let params = RelaxParams {
+        stop: tuning.relax_stop.min(tuning.overlap_tolerance),
+        max_iterations: tuning.relax_max_iterations,
+        skin: tuning.relax_skin * r_f,
+        max_move: tuning.relax_max_move * r_f,
+    };
+    let mut out = relax(domain, &mut x, &mut y, &r, params);
+    let mut iterations = out.iterations;
+    let mut rebuilds = out.rebuilds;
+    let mut removed = 0;
+    let mut round = 0;
+    while out.max_overlap > tuning.overlap_tolerance {
+        if round >= tuning.removal_rounds {
+            return Err(PackingError::Impossible(format!(
+                "void elimination: the largest overlap is still {:.2} % of the smaller radius \
+                 after {round} rounds of removing jammed fillers (tolerance {:.2} %); try a \
+                 lower aggregate area_fraction or a smaller filler_diameter_mm",
+                100.0 * out.max_overlap,
+                100.0 * tuning.overlap_tolerance
+            )));
+        }
+        round += 1;
+        let drop = jammed_fillers(&x, &y, &r, n_agg, tuning.overlap_tolerance);
+        let keep: Vec<usize> = (0..x.len()).filter(|&k| !drop[k]).collect();
+        removed += x.len() - keep.len();
+        x = keep.iter().map(|&k| x[k]).collect();
+        y = keep.iter().map(|&k| y[k]).collect();
+        r = keep.iter().map(|&k| r[k]).collect();
+        out = relax(domain, &mut x, &mut y, &r, params);
+        iterations += out.iterations;
+        rebuilds += out.rebuilds;
+    }
+    Ok(Compacted {
+        x,
+        y,
+        r,
+        n_aggregates: n_agg,
+        shrink,
+        fills,
+        relax_iterations: iterations,
+        relax_rebuilds: rebuilds,
+        fill_s,
+        removed_jammed: removed,
+        max_overlap: out.max_overlap,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shrink_is_lowered_for_a_crystalline_fill() {
+        // Filler-only fill at 0.877: no room to inflate.
+        assert_eq!(reduced_shrink(0.0, 0.877, 0.845), 0.0);
+        // Disordered fill around 28 % aggregates: keeps a shrink.
+        let b = reduced_shrink(0.28, 0.47, 0.845);
+        assert!(b > 0.05 && b < 0.1, "{b}");
+    }
+}

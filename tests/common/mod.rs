@@ -1,0 +1,73 @@
+//! Small models with exact answers, shared by the path-following tests.
+#![allow(dead_code)]
+
+use rcdem::interaction::{particle_particle::DiscPair, Interaction, Kind};
+use rcdem::law::{ElastoPlastic, Elastic, Law, MohrCoulomb, Softening};
+use rcdem::model::{Body, BodyKind, Model};
+
+pub const R: f64 = 2.0;
+/// Contact stiffness k (N/mm), strength T0 (N), fracture energy 𝒢 (N·mm): k𝒢/T0² = 10.2.
+pub const K: f64 = 1.0e6;
+pub const T0: f64 = 1000.0;
+pub const G: f64 = 10.2;
+
+/// A softening contact law of strength `s0` (shear made strong so that only tension acts).
+pub fn tension_law(s0: f64, g: f64) -> Law {
+    let strong = Softening { s0: 1e12, g: 1e12 };
+    Law::MohrCoulomb(MohrCoulomb { kn: K, ks: K, tension: Softening { s0, g }, shear: strong, mu: 0.0 })
+}
+
+fn disc(k: usize) -> Body {
+    Body { kind: BodyKind::Filler, x: [2.0 * R * k as f64, 0.0], size: R, axis: [1.0, 0.0] }
+}
+
+fn contact(a: usize, b: usize, law: Law) -> Interaction {
+    let pair = DiscPair::new(disc(a).x, R, disc(b).x, R);
+    Interaction::new(Kind::ParticleParticle, a, b, pair.kinematics(), law)
+}
+
+/// A chain of `n` contacts along x (n + 1 discs, disc 0 fixed, only ux free) pulled at the last
+/// disc; contact `weak` has strength `0.99 T0`. Optionally a parallel elastic–plastic bar from
+/// disc 0 to the last disc with stiffness `bar_k` and yield force `bar_fy`.
+pub fn chain(n: usize, weak: usize, bar: Option<(f64, f64)>) -> Model {
+    let bodies: Vec<Body> = (0..=n).map(disc).collect();
+    let mut fixed = vec![[false, true, true]; n + 1];
+    fixed[0] = [true; 3];
+    let mut inter: Vec<Interaction> = (0..n)
+        .map(|k| {
+            let s0 = if k == weak { 0.99 * T0 } else { T0 };
+            contact(k, k + 1, tension_law(s0, G))
+        })
+        .collect();
+    if let Some((bar_k, bar_fy)) = bar {
+        let pair = DiscPair::new(disc(0).x, R, disc(n).x, R);
+        let law = Law::ElastoPlastic(ElastoPlastic { k: [bar_k, 0.0, 0.0], f_max: bar_fy });
+        inter.push(Interaction::new(Kind::BarBar, 0, n, pair.kinematics(), law));
+    }
+    let load = [(n, 0, 1.0)];
+    Model::from_parts(bodies, &fixed, inter, &load, &load, None, 1.0).unwrap()
+}
+
+/// One softening contact (disc 0–1) in series with an elastic spring `k_e` (disc 1–2).
+pub fn softening_in_series(k_e: f64) -> Model {
+    let bodies: Vec<Body> = (0..3).map(disc).collect();
+    let mut fixed = vec![[false, true, true]; 3];
+    fixed[0] = [true; 3];
+    let inter = vec![
+        contact(0, 1, tension_law(T0, G)),
+        contact(1, 2, Law::Elastic(Elastic { k: [k_e, 0.0, 0.0] })),
+    ];
+    let load = [(2, 0, 1.0)];
+    Model::from_parts(bodies, &fixed, inter, &load, &load, None, 1.0).unwrap()
+}
+
+/// Inverse of the Rokugo envelope on its softening part: `w` with `φ(w) = p`.
+pub fn softening_opening(s0: f64, g: f64, p: f64) -> f64 {
+    let s = Softening { s0, g };
+    let (w1, wc) = (s.w1(), s.wc());
+    if p >= 0.25 * s0 {
+        (1.0 - p / s0) * w1 / 0.75
+    } else {
+        wc - p * (wc - w1) / (0.25 * s0)
+    }
+}
