@@ -312,6 +312,23 @@ impl<'a> State<'a> {
             if d0 == 0.0 && d1 >= 0.999 {
                 return Err(StepFailure::Limits(format!("interaction {k} went from intact to broken")));
             }
+            // a step may pass a kink of the envelope (elastic limit, break point, end) only by a
+            // little, so that the trapezoidal external work stays accurate
+            if let Law::MohrCoulomb(l) = &i.law {
+                for (soft, k_el, kap0, kap1) in [
+                    (&l.tension, l.kn, i.committed.kappa_n, i.trial.kappa_n),
+                    (&l.shear, l.ks, i.committed.kappa_s, i.trial.kappa_s),
+                ] {
+                    let u0 = soft.s0 / k_el;
+                    for kink in [u0, u0 + soft.w1(), u0 + soft.wc()] {
+                        if kap0 < kink && kap1 > kink + KINK_OVERSHOOT * soft.w1() {
+                            return Err(StepFailure::Limits(format!(
+                                "interaction {k} passed a kink of its softening envelope"
+                            )));
+                        }
+                    }
+                }
+            }
         }
         if new_damaged > self.s.max_new_damaged {
             return Err(StepFailure::Limits(format!("{new_damaged} contacts newly damaged")));
@@ -319,6 +336,9 @@ impl<'a> State<'a> {
         Ok(())
     }
 }
+
+/// A step may pass a kink of a softening envelope by at most this fraction of `w1`.
+const KINK_OVERSHOOT: f64 = 0.005;
 
 /// Load per unit `f̂` at which the first interaction reaches its elastic limit, from the linear
 /// response `u1` to `f̂` (the model is evaluated at `u1`).
@@ -570,11 +590,12 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         };
         if std::env::var_os("RCDEM_TRACE").is_some() {
             eprintln!(
-                "step {step} {} size {used_size:.3e}: P {:.4} kN defl {defl:.5} cmod {cmod:.5} it {} dD {:.4e} damaged {damaged}",
+                "step {step} {} size {used_size:.3e}: P {:.4} kN defl {defl:.5} cmod {cmod:.5} it {} dD {:.4e} damaged {damaged} eerr {:.2e}",
                 used_kind.name(),
                 rec.load_kn,
                 conv.iterations,
-                d_step
+                d_step,
+                energy_error
             );
         }
         obs.on_step(st.model, &st.u, &rec, new_peak)?;

@@ -38,7 +38,7 @@ pub(crate) struct RelaxOutcome {
 // FIRE constants (Guénolé et al. 2020, Table 1, in units of the unit spring and the
 // smallest disc's unit mass).
 const DT_START: f64 = 0.1;
-fn dt_max() -> f64 { std::env::var("DTMAX").ok().and_then(|v| v.parse().ok()).unwrap_or(0.5) }
+const DT_MAX: f64 = 0.5;
 const DT_MIN: f64 = 0.005;
 const N_DELAY: usize = 5;
 const F_INC: f64 = 1.1;
@@ -49,7 +49,7 @@ const F_ALPHA: f64 = 0.99;
 /// Forces of the overlap energy on each centre; returns the largest overlap ratio.
 fn forces(
     pairs: &[[u32; 2]],
-    (x, y, r): (&[f64], &[f64], &[f64]),
+    (x, y, r, inv_r): (&[f64], &[f64], &[f64], &[f64]),
     fx: &mut [f64],
     fy: &mut [f64],
 ) -> f64 {
@@ -61,18 +61,21 @@ fn forces(
         let (dx, dy) = (x[j] - x[i], y[j] - y[i]);
         let s = r[i] + r[j];
         let d2 = dx * dx + dy * dy;
-        if d2 >= s * s {
-            continue;
-        }
+        // Branch-free for the common case: most listed pairs overlap or nearly do.
         let d = d2.sqrt();
-        let delta = s - d;
-        worst = worst.max(delta / r[i].min(r[j]));
-        // Coincident centres: separate along x (deterministic).
-        let (nx, ny) = if d > 0.0 { (dx / d, dy / d) } else { (1.0, 0.0) };
-        fx[i] -= delta * nx;
-        fy[i] -= delta * ny;
-        fx[j] += delta * nx;
-        fy[j] += delta * ny;
+        let delta = (s - d).max(0.0);
+        worst = worst.max(delta * inv_r[i].max(inv_r[j]));
+        let (gx, gy) = if d > 0.0 {
+            let f = delta / d;
+            (f * dx, f * dy)
+        } else {
+            // Coincident centres: separate along x (deterministic).
+            (delta, 0.0)
+        };
+        fx[i] -= gx;
+        fy[i] -= gy;
+        fx[j] += gx;
+        fy[j] += gy;
     }
     worst
 }
@@ -97,38 +100,46 @@ pub(crate) fn relax(
         (x[k], y[k]) = domain.project(x[k], y[k], r[k]);
     }
     let r_min = r.iter().copied().fold(f64::INFINITY, f64::min);
-    let mexp: f64 = std::env::var("MEXP").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0); let inv_m: Vec<f64> = r.iter().map(|&rk| (r_min / rk).powf(mexp)).collect();
+    let inv_m: Vec<f64> = r.iter().map(|&rk| r_min / rk).collect();
+    let inv_r: Vec<f64> = r.iter().map(|&rk| 1.0 / rk).collect();
     let (mut vx, mut vy) = (vec![0.0; n], vec![0.0; n]);
     let (mut fx, mut fy) = (vec![0.0; n], vec![0.0; n]);
     let mut pairs = pairs_within(x, y, r, p.skin);
     let mut rebuilds = 1;
     let (mut x0, mut y0) = (x.to_vec(), y.to_vec());
-    let mut worst = forces(&pairs, (x, y, r), &mut fx, &mut fy);
+    let mut worst = forces(&pairs, (x, y, r, &inv_r), &mut fx, &mut fy);
     let (mut dt, mut alpha, mut n_pos) = (DT_START, ALPHA_START, 0usize);
     let mut it = 0;
     let max_move2 = p.max_move * p.max_move;
     while it < p.max_iterations && worst > p.stop {
         it += 1;
-        let power: f64 = (0..n).map(|k| fx[k] * vx[k] + fy[k] * vy[k]).sum();
-        if power > 0.0 {
-            n_pos += 1;
-            if n_pos > N_DELAY {
-                dt = (dt * F_INC).min(dt_max());
-                alpha *= F_ALPHA;
-            }
-        } else {
+        let (mut power, mut f2) = (0.0, 0.0);
+        for k in 0..n {
+            power += fx[k] * vx[k] + fy[k] * vy[k];
+            f2 += fx[k] * fx[k] + fy[k] * fy[k];
+        }
+        let restart = power <= 0.0;
+        if restart {
             n_pos = 0;
             dt = (dt * F_DEC).max(DT_MIN);
             alpha = ALPHA_START;
-            vx.fill(0.0);
-            vy.fill(0.0);
+        } else {
+            n_pos += 1;
+            if n_pos > N_DELAY {
+                dt = (dt * F_INC).min(DT_MAX);
+                alpha *= F_ALPHA;
+            }
         }
+        let mut v2 = 0.0;
         for k in 0..n {
+            if restart {
+                (vx[k], vy[k]) = (0.0, 0.0);
+            }
             vx[k] += dt * inv_m[k] * fx[k];
             vy[k] += dt * inv_m[k] * fy[k];
+            v2 += vx[k] * vx[k] + vy[k] * vy[k];
         }
-        let v_norm = (0..n).map(|k| vx[k] * vx[k] + vy[k] * vy[k]).sum::<f64>().sqrt();
-        let f_norm = (0..n).map(|k| fx[k] * fx[k] + fy[k] * fy[k]).sum::<f64>().sqrt();
+        let (v_norm, f_norm) = (v2.sqrt(), f2.sqrt());
         let mix = if f_norm > 0.0 { alpha * v_norm / f_norm } else { 0.0 };
         let mut moved_max2 = 0.0f64;
         for k in 0..n {
@@ -164,8 +175,7 @@ pub(crate) fn relax(
             x0.copy_from_slice(x);
             y0.copy_from_slice(y);
         }
-        worst = forces(&pairs, (x, y, r), &mut fx, &mut fy);
-        if std::env::var("TRACE").is_ok() && it % 100 == 0 { eprintln!("it {it} worst {worst:.4} dt {dt:.3} pairs {}", pairs.len()); }
+        worst = forces(&pairs, (x, y, r, &inv_r), &mut fx, &mut fy);
     }
     RelaxOutcome {
         iterations: it,

@@ -60,7 +60,7 @@ impl Default for PackingTuning {
             overlap_tolerance: 0.02,
             relax_stop: 0.015,
             relax_max_iterations: 4000,
-            relax_skin: 0.5,
+            relax_skin: 0.8,
             relax_max_move: 0.1,
             removal_rounds: 8,
             min_contacts: 3,
