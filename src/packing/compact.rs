@@ -1,13 +1,14 @@
 //! Void elimination as a whole (SPEC §4.2): place fillers at a reduced radius, restore the full
 //! radius, relax all centres, and — only if the relaxation jams above the overlap tolerance —
-//! take out the fillers that stay wedged and relax again.
+//! redo the fill with less shrink or take out the few fillers that stay wedged.
 //!
 //! The shrink `b` of the placement radius `(1 − b) R_f` is 0.085 (the measured recipe) when
-//! aggregates disorder the fill. Where the fill is crystalline (no or few aggregates: tangent
-//! placement alone then reaches φ ≈ 0.88), inflating would need more room than exists, so the
-//! shrink is lowered until the inflated area fraction is at most
-//! `PackingTuning::target_inflated_fraction` (down to 0: a filler-only block is placed at full
-//! radius and needs no relaxation).
+//! aggregates disorder the fill. Tangent placement fills about the same area fraction whatever
+//! the placement radius, so the fraction after inflation is known before relaxing; when it
+//! exceeds `PackingTuning::max_inflated_fraction` (disordered discs jam near 0.84), the fill is
+//! redone with the shrink that gives `target_inflated_fraction`. Where the fill is crystalline
+//! (no or few aggregates: tangent placement alone reaches φ ≈ 0.88) this drives the shrink to 0:
+//! a filler-only block is placed at full radius and needs no relaxation.
 
 use super::filler::{tangent_fill, FillParams};
 use super::geometry::Domain;
@@ -96,7 +97,61 @@ fn jammed_fillers(x: &[f64], y: &[f64], r: &[f64], n_agg: usize, tol: f64) -> Ve
     out
 }
 
+/// Fillers placed around the aggregates at the shrink `b` (lowered while the predicted inflated
+/// fraction exceeds `max_inflated_fraction`); returns the discs and the shrink used.
+fn place_fillers(
+    domain: &Domain,
+    aggregates: &DiscSet,
+    r_f: f64,
+    mut shrink: f64,
+    tuning: &PackingTuning,
+    rng: &mut ChaCha8Rng,
+    fills: &mut usize,
+) -> (DiscSet, f64) {
+    let area = domain.area();
+    let phi_agg: f64 = aggregates.r.iter().map(|r| PI * r * r).sum::<f64>() / area;
+    let mut tries = 0;
+    loop {
+        *fills += 1;
+        tries += 1;
+        let rho = (1.0 - shrink) * r_f;
+        let mut discs = aggregates.clone();
+        let params = FillParams {
+            rho,
+            jitter: tuning.order_jitter,
+            max_count: (1.2 * area / (PI * rho * rho)) as usize + 16,
+        };
+        let n_f = tangent_fill(domain, &mut discs, params, rng) as f64;
+        let phi_placed = n_f * PI * rho * rho / area;
+        let phi_inflated = phi_agg + n_f * PI * r_f * r_f / area;
+        if shrink == 0.0 || phi_inflated <= tuning.max_inflated_fraction || tries >= 3 {
+            return (discs, shrink);
+        }
+        let lower = reduced_shrink(phi_agg, phi_placed, tuning.target_inflated_fraction);
+        shrink = if lower < 0.005 {
+            0.0
+        } else {
+            lower.min(shrink)
+        };
+    }
+}
+
+/// Drop the fillers flagged in `drop`; returns how many.
+fn remove(x: &mut Vec<f64>, y: &mut Vec<f64>, r: &mut Vec<f64>, drop: &[bool]) -> usize {
+    let keep: Vec<usize> = (0..x.len()).filter(|&k| !drop[k]).collect();
+    let removed = x.len() - keep.len();
+    *x = keep.iter().map(|&k| x[k]).collect();
+    *y = keep.iter().map(|&k| y[k]).collect();
+    *r = keep.iter().map(|&k| r[k]).collect();
+    removed
+}
+
 /// Fill around the aggregates in `aggregates` with fillers of radius `r_f` and compact.
+///
+/// If a relaxation jams (stalls above the tolerance) with more than
+/// `tuning.jammed_allowance` of the fillers still overlapping, the fill is redone with the shrink
+/// lowered by `tuning.shrink_step` (at most `tuning.shrink_retries` times); a few jammed fillers
+/// are simply taken out.
 pub(crate) fn compact(
     domain: &Domain,
     aggregates: &DiscSet,
@@ -104,64 +159,57 @@ pub(crate) fn compact(
     tuning: &PackingTuning,
     rng: &mut ChaCha8Rng,
 ) -> Result<Compacted, PackingError> {
-    let area = domain.area();
     let n_agg = aggregates.len();
-    let phi_agg: f64 = aggregates.r.iter().map(|r| PI * r * r).sum::<f64>() / area;
-    let mut shrink = if n_agg > 0 { tuning.filler_shrink } else { 0.0 };
-    let mut fills = 0;
-    let t0 = std::time::Instant::now();
-    let discs = loop {
-        fills += 1;
-        let rho = (1.0 - shrink) * r_f;
-        let mut discs = aggregates.clone();
-        let max_count = (1.2 * area / (PI * rho * rho)) as usize + 16;
-        let params = FillParams {
-            rho,
-            jitter: tuning.order_jitter,
-            max_count,
-        };
-        let n_f = tangent_fill(domain, &mut discs, params, rng);
-        let phi_placed = n_f as f64 * PI * rho * rho / area;
-        let phi_inflated = phi_agg + n_f as f64 * PI * r_f * r_f / area;
-        if shrink == 0.0 || phi_inflated <= tuning.max_inflated_fraction || fills >= 3 {
-            break discs;
-        }
-        let lower = reduced_shrink(phi_agg, phi_placed, tuning.target_inflated_fraction);
-        shrink = if lower < 0.005 { 0.0 } else { lower.min(shrink) };
-    };
-    let fill_s = t0.elapsed().as_secs_f64();
-    let (mut x, mut y, mut r) = (discs.x, discs.y, discs.r);
-    for rk in r.iter_mut().skip(n_agg) {
-        *rk = r_f;
-    }
+    let tol = tuning.overlap_tolerance;
     let params = RelaxParams {
-        stop: tuning.relax_stop.min(tuning.overlap_tolerance),
+        stop: tuning.relax_stop.min(tol),
         max_iterations: tuning.relax_max_iterations,
         skin: tuning.relax_skin * r_f,
         max_move: tuning.relax_max_move * r_f,
+        stall_window: tuning.relax_stall_window,
+        stall_ratio: tuning.relax_stall_ratio,
     };
-    let mut out = relax(domain, &mut x, &mut y, &r, params);
-    let mut iterations = out.iterations;
-    let mut rebuilds = out.rebuilds;
+    let mut shrink = if n_agg > 0 { tuning.filler_shrink } else { 0.0 };
+    let (mut fills, mut iterations, mut rebuilds, mut fill_s) = (0, 0, 0, 0.0);
+    let mut retries = 0;
+    let (mut x, mut y, mut r, mut out) = loop {
+        let t0 = std::time::Instant::now();
+        let (discs, used) = place_fillers(domain, aggregates, r_f, shrink, tuning, rng, &mut fills);
+        fill_s += t0.elapsed().as_secs_f64();
+        shrink = used;
+        let (mut x, mut y, mut r) = (discs.x, discs.y, discs.r);
+        for rk in r.iter_mut().skip(n_agg) {
+            *rk = r_f;
+        }
+        let out = relax(domain, &mut x, &mut y, &r, params);
+        iterations += out.iterations;
+        rebuilds += out.rebuilds;
+        if out.max_overlap <= tol || shrink == 0.0 || retries >= tuning.shrink_retries {
+            break (x, y, r, out);
+        }
+        let jammed = jammed_fillers(&x, &y, &r, n_agg, tol);
+        let count = jammed.iter().filter(|&&b| b).count();
+        if (count as f64) <= tuning.jammed_allowance * (x.len() - n_agg) as f64 {
+            break (x, y, r, out);
+        }
+        retries += 1;
+        shrink = (shrink - tuning.shrink_step).max(0.0);
+    };
     let mut removed = 0;
     let mut round = 0;
-    while out.max_overlap > tuning.overlap_tolerance {
+    while out.max_overlap > tol {
         if round >= tuning.removal_rounds {
             return Err(PackingError::Impossible(format!(
                 "void elimination: the largest overlap is still {:.2} % of the smaller radius \
                  after {round} rounds of removing jammed fillers (tolerance {:.2} %); try a \
                  lower aggregate area_fraction or a smaller filler_diameter_mm",
                 100.0 * out.max_overlap,
-                100.0 * tuning.overlap_tolerance
+                100.0 * tol
             )));
         }
         round += 1;
-        let drop = jammed_fillers(&x, &y, &r, n_agg, tuning.overlap_tolerance);
-        let keep: Vec<usize> = (0..x.len()).filter(|&k| !drop[k]).collect();
-        removed += x.len() - keep.len();
-        x = keep.iter().map(|&k| x[k]).collect();
-        y = keep.iter().map(|&k| y[k]).collect();
-        r = keep.iter().map(|&k| r[k]).collect();
+        let drop = jammed_fillers(&x, &y, &r, n_agg, tol);
+        removed += remove(&mut x, &mut y, &mut r, &drop);
         out = relax(domain, &mut x, &mut y, &r, params);
         iterations += out.iterations;
         rebuilds += out.rebuilds;

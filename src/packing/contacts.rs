@@ -252,10 +252,10 @@ fn one_round(
     }
     let mut size = vec![0usize; n];
     let mut has_agg = vec![false; n];
-    for k in 0..n {
+    for (k, &agg) in is_agg.iter().enumerate() {
         let root = comps.find(k);
         size[root] += 1;
-        has_agg[root] |= is_agg[k];
+        has_agg[root] |= agg;
     }
     // Main component: the largest (smallest root on ties).
     let main = (0..n)
@@ -263,10 +263,10 @@ fn one_round(
         .max_by(|&a, &b| size[a].cmp(&size[b]).then(b.cmp(&a)))
         .unwrap_or(0);
     let mut islands = 0;
-    for k in 0..n {
+    for (k, flag) in remove.iter_mut().enumerate() {
         let root = comps.find(k);
         if root != main && !has_agg[root] {
-            remove[k] = true;
+            *flag = true;
             islands += 1;
         }
     }

@@ -68,8 +68,12 @@ impl Filler<'_> {
     fn offer(&mut self, x: f64, y: f64, rng: &mut ChaCha8Rng) {
         let rho = self.p.rho;
         if self.domain.fits(x, y, rho, self.tol) && self.discs.is_free(x, y, rho, self.tol) {
-            let u: f64 = rng.random();
-            let key = y + self.p.jitter * rho * u;
+            let key = if self.p.jitter > 0.0 {
+                let u: f64 = rng.random();
+                y + self.p.jitter * rho * u
+            } else {
+                y
+            };
             self.heap.push(Reverse(Candidate { key, x, y }));
         }
     }
@@ -101,9 +105,21 @@ impl Filler<'_> {
     }
 }
 
+/// A feasible position on the bottom face at a seeded random x (a few tries).
+fn seed_point(f: &Filler<'_>, rng: &mut ChaCha8Rng) -> Option<(f64, f64)> {
+    let rho = f.p.rho;
+    if f.domain.length <= 2.0 * rho {
+        return None;
+    }
+    (0..64)
+        .map(|_| rng.random_range(rho..f.domain.length - rho))
+        .find(|&x| f.domain.fits(x, rho, rho, f.tol) && f.discs.is_free(x, rho, rho, f.tol))
+        .map(|x| (x, rho))
+}
+
 /// Fill the free space of `discs` (aggregates, possibly nothing) with discs of radius `p.rho`,
-/// appended to `discs`. Besides the face corners, one seed point is drawn on the bottom face
-/// so that even a filler-only fill depends on the seed. Returns the number placed.
+/// appended to `discs`. The first filler goes on the bottom face at a seeded random x, so that
+/// even a filler-only fill depends on the seed. Returns the number placed.
 pub(crate) fn tangent_fill(
     domain: &Domain,
     discs: &mut DiscSet,
@@ -120,12 +136,19 @@ pub(crate) fn tangent_fill(
         p,
         tol: 1e-7 * rho,
     };
-    for (x, y) in domain.corner_points(rho) {
-        f.offer(x, y, rng);
-    }
-    if domain.length > 2.0 * rho {
-        let x = rng.random_range(rho..domain.length - rho);
-        f.offer(x, rho, rng);
+    if let Some((x, y)) = seed_point(&f, rng) {
+        // Placed first: every position on the bottom face is equally low, and this seeded
+        // choice sets where the first row starts (a filler-only fill is otherwise the same
+        // for every seed).
+        f.heap.push(Reverse(Candidate {
+            key: f64::NEG_INFINITY,
+            x,
+            y,
+        }));
+    } else if existing == 0 {
+        for (x, y) in domain.corner_points(rho) {
+            f.offer(x, y, rng);
+        }
     }
     for k in 0..existing {
         f.offer_around(k, rng);

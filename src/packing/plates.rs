@@ -7,7 +7,7 @@
 //! the large grains that touch the face but whose centres are farther than `d_f` from it; a
 //! plate would otherwise press through such a grain.
 
-use super::{Face, Plate, PlateSpec, Particle};
+use super::{Face, Particle, Plate, PlateSpec};
 use crate::error::PackingError;
 
 /// The plates of the spec, in spec order.

@@ -27,7 +27,11 @@ pub fn segment_count(length: f64, segment_length: f64) -> usize {
 fn bar_geometry(b: &BarSpec) -> ((f64, f64), f64, usize) {
     let (dx, dy) = (b.x_end_mm - b.x_start_mm, b.y_end_mm - b.y_start_mm);
     let len = dx.hypot(dy);
-    ((dx / len, dy / len), len, segment_count(len, b.segment_length_mm))
+    (
+        (dx / len, dy / len),
+        len,
+        segment_count(len, b.segment_length_mm),
+    )
 }
 
 /// Segments of all bars (bar by bar, from start to end) and the joints between consecutive
@@ -118,9 +122,10 @@ pub fn unattached_segments(bars: &[BarSpec], packing: &Packing) -> Vec<Unattache
                 .filter(|&&(t, _)| packing.segments.get(t).is_some_and(|o| o.bar == seg.bar))
                 .map(|&(_, p)| p)
                 .find(|&p| {
-                    packing.particles.get(p).is_some_and(|q| {
-                        (q.x - seg.x).hypot(q.y - seg.y) <= q.r + 0.5 * phi
-                    })
+                    packing
+                        .particles
+                        .get(p)
+                        .is_some_and(|q| (q.x - seg.x).hypot(q.y - seg.y) <= q.r + 0.5 * phi)
                 });
             UnattachedSegment {
                 segment: s,

@@ -23,6 +23,10 @@ pub(crate) struct RelaxParams {
     pub skin: f64,
     /// Largest move of a centre per step, mm.
     pub max_move: f64,
+    /// Give up (jammed) when the largest overlap has not fallen below `stall_ratio` × its best
+    /// value within this many steps.
+    pub stall_window: usize,
+    pub stall_ratio: f64,
 }
 
 /// How a run ended.
@@ -33,6 +37,8 @@ pub(crate) struct RelaxOutcome {
     pub max_overlap: f64,
     /// Verlet-list builds.
     pub rebuilds: usize,
+    /// Stopped because the overlap stalled (jammed), not by the iteration cap or convergence.
+    pub stalled: bool,
 }
 
 // FIRE constants (Guénolé et al. 2020, Table 1, in units of the unit spring and the
@@ -94,6 +100,7 @@ pub(crate) fn relax(
             iterations: 0,
             max_overlap: 0.0,
             rebuilds: 0,
+            stalled: false,
         };
     }
     for k in 0..n {
@@ -111,6 +118,7 @@ pub(crate) fn relax(
     let (mut dt, mut alpha, mut n_pos) = (DT_START, ALPHA_START, 0usize);
     let mut it = 0;
     let max_move2 = p.max_move * p.max_move;
+    let (mut best, mut best_it, mut stalled) = (worst, 0, false);
     while it < p.max_iterations && worst > p.stop {
         it += 1;
         let (mut power, mut f2) = (0.0, 0.0);
@@ -140,7 +148,11 @@ pub(crate) fn relax(
             v2 += vx[k] * vx[k] + vy[k] * vy[k];
         }
         let (v_norm, f_norm) = (v2.sqrt(), f2.sqrt());
-        let mix = if f_norm > 0.0 { alpha * v_norm / f_norm } else { 0.0 };
+        let mix = if f_norm > 0.0 {
+            alpha * v_norm / f_norm
+        } else {
+            0.0
+        };
         let mut moved_max2 = 0.0f64;
         for k in 0..n {
             vx[k] = (1.0 - alpha) * vx[k] + mix * fx[k];
@@ -176,11 +188,18 @@ pub(crate) fn relax(
             y0.copy_from_slice(y);
         }
         worst = forces(&pairs, (x, y, r, &inv_r), &mut fx, &mut fy);
+        if worst < p.stall_ratio * best {
+            (best, best_it) = (worst, it);
+        } else if it - best_it > p.stall_window {
+            stalled = true;
+            break;
+        }
     }
     RelaxOutcome {
         iterations: it,
         max_overlap: worst,
         rebuilds,
+        stalled,
     }
 }
 
@@ -204,6 +223,8 @@ mod tests {
             max_iterations: 10_000,
             skin: 0.5,
             max_move: 0.1,
+            stall_window: 10_000,
+            stall_ratio: 1.0,
         };
         let out = relax(&domain, &mut x, &mut y, &r, p);
         assert!(out.max_overlap <= 1e-3, "{out:?}");

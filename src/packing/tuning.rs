@@ -15,22 +15,39 @@ pub struct PackingTuning {
     /// `(1 − b) R_f`). 0.085 gives φ ≈ 0.83–0.84 with ≤ 2 % overlap on the Bosco beam.
     pub filler_shrink: f64,
     /// If inflating the placed fillers to `R_f` would give an area fraction above this, the fill
-    /// is crystalline (filler-only or nearly so: tangent placement alone then reaches 0.88) and
-    /// is redone with a smaller shrink. Disordered discs jam near 0.84–0.85.
+    /// is redone with a smaller shrink. Disordered discs jam near 0.84: the relaxation of the
+    /// Bosco beam converges from 0.836 in 500–1700 steps, slows to 3000 from 0.839, and a
+    /// 5–6 mm + 2–4.8 mm mix with 2 mm fillers stalls from 0.852. A crystalline fill (no or
+    /// few aggregates: tangent placement alone reaches 0.88) has no room to inflate at all.
     pub max_inflated_fraction: f64,
-    /// Area fraction aimed at when the shrink is reduced.
+    /// Inflated area fraction aimed at when the shrink is lowered (placement fills about the
+    /// same fraction whatever the radius, so the new shrink follows in closed form).
     pub target_inflated_fraction: f64,
-    /// The heap of candidate positions is ordered by `y + jitter · u · R_f` with `u` uniform in
-    /// [0, 1) from the seed, so that equal-height candidates (a filler-only fill starts on a
-    /// flat face) are taken in a seed-dependent order.
+    /// When a relaxation stalls with more than this share of the fillers still overlapping
+    /// beyond the tolerance, the fill is redone with a smaller shrink instead of removing them.
+    pub jammed_allowance: f64,
+    /// Shrink decrement of such a retry.
+    pub shrink_step: f64,
+    /// Retries allowed.
+    pub shrink_retries: usize,
+    /// The heap of candidate positions is ordered by `y + jitter · u · ρ` (then x) with `u`
+    /// uniform in [0, 1) from the seed. Default 0: any jitter lets disorder grow from grain
+    /// boundaries in filler-only regions (a 1 m² block drops from φ = 0.905 to 0.82 at 0.02).
+    /// The seed enters the fill anyway through the first filler, put on the bottom face at a
+    /// random x.
     pub order_jitter: f64,
     /// Largest accepted overlap `(R_A + R_B − L) / min(R_A, R_B)` after relaxation (SPEC §4.2).
     pub overlap_tolerance: f64,
     /// The relaxation stops once the largest overlap is below this (a margin under
-    /// `overlap_tolerance`).
+    /// `overlap_tolerance`; the last tenth of a percent costs the most steps).
     pub relax_stop: f64,
     /// Iteration cap of one relaxation run (FIRE steps).
     pub relax_max_iterations: usize,
+    /// The relaxation has stalled (jammed) when its largest overlap has not fallen below
+    /// `relax_stall_ratio` × the best so far within `relax_stall_window` steps. A converging
+    /// run gains 10 % per 250 steps near the end; a jammed one wanders at a plateau.
+    pub relax_stall_window: usize,
+    pub relax_stall_ratio: f64,
     /// Verlet-list skin, in filler radii: pairs closer than `R_A + R_B + skin` are listed.
     pub relax_skin: f64,
     /// Largest move of a centre in one relaxation step, in filler radii ("moves capped per
@@ -54,12 +71,17 @@ impl Default for PackingTuning {
             aggregate_attempts: 200_000,
             min_class_fill: 0.9,
             filler_shrink: 0.085,
-            max_inflated_fraction: 0.86,
-            target_inflated_fraction: 0.845,
-            order_jitter: 0.02,
+            max_inflated_fraction: 0.838,
+            target_inflated_fraction: 0.834,
+            jammed_allowance: 0.01,
+            shrink_step: 0.015,
+            shrink_retries: 3,
+            order_jitter: 0.0,
             overlap_tolerance: 0.02,
-            relax_stop: 0.015,
+            relax_stop: 0.018,
             relax_max_iterations: 4000,
+            relax_stall_window: 600,
+            relax_stall_ratio: 0.97,
             relax_skin: 0.8,
             relax_max_move: 0.1,
             removal_rounds: 8,

@@ -82,8 +82,14 @@ fn check_aggregates(s: &PackingSpec) -> Result<(), PackingError> {
     let side = s.length_mm.min(s.depth_mm);
     let mut total = 0.0;
     for (k, a) in s.aggregates.iter().enumerate() {
-        positive(&format!("aggregate class {k}: min_diameter_mm"), a.min_diameter_mm)?;
-        positive(&format!("aggregate class {k}: max_diameter_mm"), a.max_diameter_mm)?;
+        positive(
+            &format!("aggregate class {k}: min_diameter_mm"),
+            a.min_diameter_mm,
+        )?;
+        positive(
+            &format!("aggregate class {k}: max_diameter_mm"),
+            a.max_diameter_mm,
+        )?;
         if a.min_diameter_mm > a.max_diameter_mm {
             return fail(format!(
                 "aggregate class {k}: min_diameter_mm = {} exceeds max_diameter_mm = {}",
@@ -133,7 +139,9 @@ fn check_bars(s: &PackingSpec) -> Result<(), PackingError> {
         }
         let len = (b.x_end_mm - b.x_start_mm).hypot(b.y_end_mm - b.y_start_mm);
         if len <= tol {
-            return fail(format!("bar {k}: its start and end coincide (length {len} mm)"));
+            return fail(format!(
+                "bar {k}: its start and end coincide (length {len} mm)"
+            ));
         }
         if len / b.segment_length_mm > 1e6 {
             return fail(format!(
@@ -150,7 +158,10 @@ fn check_plates(s: &PackingSpec) -> Result<(), PackingError> {
     let tol = 1e-9 * s.length_mm;
     for (k, p) in s.plates.iter().enumerate() {
         positive(&format!("plate {k}: width_mm"), p.width_mm)?;
-        let (lo, hi) = (p.x_centre_mm - 0.5 * p.width_mm, p.x_centre_mm + 0.5 * p.width_mm);
+        let (lo, hi) = (
+            p.x_centre_mm - 0.5 * p.width_mm,
+            p.x_centre_mm + 0.5 * p.width_mm,
+        );
         if !(lo.is_finite() && lo >= -tol && hi <= s.length_mm + tol) {
             let face = match p.face {
                 Face::Bottom => "bottom",
