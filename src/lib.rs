@@ -21,3 +21,4 @@ pub mod implicit;
 pub mod explicit;
 pub mod record;
 pub mod output;
+pub mod job;

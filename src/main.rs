@@ -1,1 +1,165 @@
-fn main() {}
+//! `rcdem`: command line of the discrete particle model (SPEC §7).
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rcdem::job::{self, RunOptions};
+use rcdem::record::StepRecord;
+use rcdem::scenario::{Scenario, SolverKind};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "rcdem", version, about = "2D discrete particle model of plain and reinforced concrete fracture")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SolverArg {
+    Implicit,
+    Explicit,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Validate a scenario file and print what it will build.
+    Check { scenario: PathBuf },
+    /// Generate the packing only: packing.csv, packing.json, packing.svg.
+    Generate {
+        scenario: PathBuf,
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long)]
+        seed: Option<u64>,
+    },
+    /// Follow the load path of a scenario and write curve.csv, summary.json and pictures.
+    Run {
+        scenario: PathBuf,
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long, value_enum)]
+        solver: Option<SolverArg>,
+        #[arg(long)]
+        seed: Option<u64>,
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        #[arg(long)]
+        quiet: bool,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match dispatch(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn load(path: &Path, seed: Option<u64>) -> Result<Scenario> {
+    let mut s = Scenario::load(path)?;
+    if let Some(seed) = seed {
+        s.seed = seed;
+    }
+    Ok(s)
+}
+
+fn default_out(s: &Scenario, out: Option<PathBuf>) -> PathBuf {
+    out.unwrap_or_else(|| PathBuf::from("out").join(&s.name))
+}
+
+fn dispatch(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Check { scenario } => {
+            let s = load(&scenario, None)?;
+            println!("{}: valid", scenario.display());
+            println!("{}", s.describe());
+            let (_, p, m) = job::prepare(&s).with_context(|| format!("building {}", scenario.display()))?;
+            println!(
+                "builds: {} particles, {} contacts, {} bar segments, {} bar–particle interfaces, {} plate ties, {} free DOFs",
+                p.particles.len(),
+                p.contacts.len(),
+                p.segments.len(),
+                p.interfaces.len(),
+                p.ties.len(),
+                m.n_eq()
+            );
+            Ok(())
+        }
+        Command::Generate { scenario, out, seed } => {
+            let s = load(&scenario, seed)?;
+            let dir = default_out(&s, out);
+            let (spec, p, _) = job::prepare(&s)?;
+            let summary = job::write_packing_files(&dir, &spec, &p)?;
+            println!("{summary}");
+            println!("wrote {}/packing.csv, packing.json, packing.svg", dir.display());
+            Ok(())
+        }
+        Command::Run { scenario, out, solver, seed, threads, quiet } => {
+            let s = load(&scenario, seed)?;
+            let dir = default_out(&s, out);
+            let solver = match solver {
+                Some(SolverArg::Implicit) => SolverKind::Implicit,
+                Some(SolverArg::Explicit) => SolverKind::Explicit,
+                None => s.solver.kind,
+            };
+            if threads > 1 {
+                rayon_threads(threads)?;
+            }
+            let bar = progress_bar(quiet);
+            let mut show = |r: &StepRecord, peak: f64| {
+                bar.set_position(r.step as u64);
+                bar.set_message(format!(
+                    "P {:.3} kN (peak {:.3}) δ {:.4} mm | {} damaged | {}",
+                    r.load_kn, peak, r.deflection_mm, r.damaged_contacts, r.control
+                ));
+            };
+            let opts = RunOptions { out_dir: dir.clone(), solver, threads, progress: Some(&mut show) };
+            let result = job::run(&s, opts);
+            bar.finish_and_clear();
+            let report = result.with_context(|| format!("run of {} (results so far in {})", scenario.display(), dir.display()))?;
+            let sm = &report.summary;
+            println!(
+                "{}: peak {:.3} kN at {:.4} mm, initial stiffness {:.2} kN/mm, {} steps, {} iterations, {} factorizations, dissipated {:.4} J, {:.1} s",
+                sm.scenario,
+                sm.peak_load_kn,
+                sm.deflection_at_peak_mm,
+                sm.initial_stiffness_kn_per_mm,
+                sm.steps,
+                sm.iterations,
+                sm.factorizations,
+                sm.dissipated_j,
+                sm.wall_s
+            );
+            println!("stopped: {} ({})", sm.stop_reason, if sm.completed { "completed" } else { "not completed" });
+            println!("wrote {}", report.out_dir.display());
+            Ok(())
+        }
+    }
+}
+
+fn rayon_threads(n: usize) -> Result<()> {
+    faer::set_global_parallelism(faer::Par::rayon(n));
+    Ok(())
+}
+
+/// A bar on a terminal; hidden when stderr is not a terminal or with --quiet.
+fn progress_bar(quiet: bool) -> ProgressBar {
+    let bar = ProgressBar::new_spinner();
+    if quiet || !std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    } else {
+        bar.set_style(
+            ProgressStyle::with_template("{spinner} step {pos} {msg} [{elapsed}]")
+                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        );
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    }
+    bar
+}

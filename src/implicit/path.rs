@@ -52,7 +52,7 @@ impl Default for Settings {
             base: ControlKind::LoadPoint,
             tolerance: 1e-6,
             max_iterations: 300,
-            n_opt: 5,
+            n_opt: 10,
             max_new_damaged: 10,
             max_damage_increment: 0.25,
             max_steps: 2000,
@@ -165,6 +165,7 @@ struct State<'a> {
     f_scale: f64,
     peak: f64,
     timings: Timings,
+    trace_iterations: bool,
 }
 
 impl<'a> State<'a> {
@@ -222,10 +223,11 @@ impl<'a> State<'a> {
         };
         let weights = vec![1.0; n + 1];
         let gtol_rel = match con.kind() {
-            ControlKind::Dissipation => 1e-8,
+            ControlKind::Dissipation => 1e-5,
             _ => 1e-10,
         };
         let mut last_active = (usize::MAX, usize::MAX);
+        let (mut last_res, mut last_g) = (f64::NAN, f64::NAN);
         let mut refactored = false;
         let mut x = vec![0.0; n + 1];
         let mut f = vec![0.0; n + 1];
@@ -245,6 +247,11 @@ impl<'a> State<'a> {
                 return Err(StepFailure::NoConvergence(format!("non-finite residual at iteration {it}")));
             }
             let active = (ev.damaging, ev.slipping);
+            if self.trace_iterations {
+                eprintln!("    it {it}: res {res:.3e} (rot {:.3e}) g/Δτ {:.3e} active {active:?}", rr / self.model.mean_radius / fref, g / dtau);
+            }
+            last_res = res;
+            last_g = g;
             if it > 0
                 && rt <= self.s.tolerance * fref
                 && rr <= self.s.tolerance * fref * self.model.mean_radius
@@ -293,13 +300,26 @@ impl<'a> State<'a> {
             self.lam = next[n] / scale_l;
         }
         Err(StepFailure::NoConvergence(format!(
-            "no convergence within {} iterations",
-            self.s.max_iterations
+            "no convergence within {} iterations (last residual {:.3e} F_ref, constraint residual {:.3e}, {} damaging / {} slipping contacts)",
+            self.s.max_iterations, last_res, last_g, last_active.0, last_active.1
         )))
     }
 
     /// Step limits on new damage (SPEC §5).
-    fn check_limits(&self) -> Result<(), StepFailure> {
+    fn check_limits(&self, audit: &Audit, u0: &[f64], lam0: f64) -> Result<(), StepFailure> {
+        // energy of the step: the trapezoidal external work must match the laws' stored and
+        // dissipated energy (a step across a kink of many envelopes, or a spurious branch, fails)
+        let du: f64 = self.model.load.iter().zip(self.u.iter().zip(u0)).map(|(f, (a, b))| f * (a - b)).sum();
+        let w = audit.work + 0.5 * (lam0 + self.lam) * du;
+        let stored: f64 = self.model.interactions.iter().map(|i| i.response.stored).sum();
+        let dissipated: f64 = self.model.interactions.iter().map(|i| i.trial.dissipated()).sum();
+        let step_error = (w - stored - dissipated) - audit.error;
+        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs() {
+            return Err(StepFailure::Limits(format!(
+                "energy balance of the step off by {:.2e} of the external work",
+                step_error / w
+            )));
+        }
         let mut new_damaged = 0;
         for (k, i) in self.model.interactions.iter().enumerate() {
             let (d0, d1) = (i.committed.damage, i.trial.damage);
@@ -312,23 +332,6 @@ impl<'a> State<'a> {
             if d0 == 0.0 && d1 >= 0.999 {
                 return Err(StepFailure::Limits(format!("interaction {k} went from intact to broken")));
             }
-            // a step may pass a kink of the envelope (elastic limit, break point, end) only by a
-            // little, so that the trapezoidal external work stays accurate
-            if let Law::MohrCoulomb(l) = &i.law {
-                for (soft, k_el, kap0, kap1) in [
-                    (&l.tension, l.kn, i.committed.kappa_n, i.trial.kappa_n),
-                    (&l.shear, l.ks, i.committed.kappa_s, i.trial.kappa_s),
-                ] {
-                    let u0 = soft.s0 / k_el;
-                    for kink in [u0, u0 + soft.w1(), u0 + soft.wc()] {
-                        if kap0 < kink && kap1 > kink + KINK_OVERSHOOT * soft.w1() {
-                            return Err(StepFailure::Limits(format!(
-                                "interaction {k} passed a kink of its softening envelope"
-                            )));
-                        }
-                    }
-                }
-            }
         }
         if new_damaged > self.s.max_new_damaged {
             return Err(StepFailure::Limits(format!("{new_damaged} contacts newly damaged")));
@@ -337,8 +340,17 @@ impl<'a> State<'a> {
     }
 }
 
-/// A step may pass a kink of a softening envelope by at most this fraction of `w1`.
-const KINK_OVERSHOOT: f64 = 0.005;
+/// A step is rejected when its energy balance error exceeds this fraction of the work so far.
+const STEP_ENERGY_TOLERANCE: f64 = 1e-4;
+
+/// Energy audit carried between steps (N·mm).
+#[derive(Debug, Clone, Copy, Default)]
+struct Audit {
+    /// External work so far.
+    work: f64,
+    /// `W − E − D` so far.
+    error: f64,
+}
 
 /// Load per unit `f̂` at which the first interaction reaches its elastic limit, from the linear
 /// response `u1` to `f̂` (the model is evaluated at `u1`).
@@ -391,6 +403,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         f_scale: 0.0,
         peak: 0.0,
         timings: Timings::default(),
+        trace_iterations: std::env::var("RCDEM_TRACE").map(|v| v == "2").unwrap_or(false),
     };
     // force scale: a thousandth of the mean contact strength
     let strengths: Vec<f64> = st
@@ -458,6 +471,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
 
     let mut records: Vec<StepRecord> = Vec::new();
     let mut w_ext = 0.0;
+    let mut audit = Audit::default();
     let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
     let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
     let mut rising = 0usize;
@@ -511,7 +525,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                     ControlKind::Dissipation => Constraint::Dissipation,
                 };
                 let attempt = match st.try_step(step, &con, size, &u0, lam0) {
-                    Ok(c) if level < settings.max_halvings && !first => st.check_limits().map(|_| c),
+                    Ok(c) if level < settings.max_halvings && !first => st.check_limits(&audit, &u0, lam0).map(|_| c),
                     other => other,
                 };
                 match attempt {
@@ -568,6 +582,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         };
         let snap = defl < defl0 && st.lam < lam0 && control_grew;
         let energy_error = if w_ext.abs() > 0.0 { (w_ext - stored - dissipated) / w_ext } else { 0.0 };
+        audit = Audit { work: w_ext, error: w_ext - stored - dissipated };
         let rec = StepRecord {
             step,
             control: used_kind.name().to_string(),
@@ -601,8 +616,14 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         obs.on_step(st.model, &st.u, &rec, new_peak)?;
         records.push(rec);
         // step control
+        // grow while the iteration count stays at or below n_opt (the count does not fall
+        // below a few however small the step), shrink by (n_opt/n)^½ above it
         let it = conv.iterations.max(1) as f64;
-        let factor = (settings.n_opt as f64 / it).sqrt().clamp(0.5, 1.5);
+        let factor = if it <= settings.n_opt as f64 {
+            1.5
+        } else {
+            (settings.n_opt as f64 / it).sqrt().clamp(0.5, 1.0)
+        };
         if first {
             first = false;
             dtau = used_size * settings.second_step_ratio;

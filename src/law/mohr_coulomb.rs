@@ -90,7 +90,10 @@ impl MohrCoulomb {
         // 6. friction slip returned radially from the converged slip
         let limit = mu * n_comp;
         let trial = ks * (ds - h.slip);
-        let slip = if n_comp <= 0.0 {
+        // the friction slip is that of the damaged part: it only evolves once D > 0
+        let slip = if d == 0.0 {
+            h.slip
+        } else if n_comp <= 0.0 {
             ds
         } else if trial.abs() > limit {
             ds - trial.signum() * limit / ks
@@ -99,7 +102,7 @@ impl MohrCoulomb {
         };
         let f_fric = ks * (ds - slip);
         let f_s = (1.0 - d) * ks * ds + d * f_fric;
-        let sliding = (slip - h.slip).abs() > 0.0 && n_comp > 0.0;
+        let sliding = (slip - h.slip).abs() > 0.0 && n_comp > 0.0 && d > 0.0;
         let stick = n_comp > 0.0 && !sliding;
         // 7. dissipation: damage work with the midpoint energy-release rate, friction work
         let release = |dn: f64, ds: f64, slip: f64| {

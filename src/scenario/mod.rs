@@ -198,7 +198,8 @@ pub struct SolverParams {
     /// Relative force tolerance (default 1e-6).
     #[serde(default = "default_tolerance")]
     pub tolerance: f64,
-    /// Target iterations per step for step control (default 5).
+    /// Target iterations per step for step control (default 10): a step grows by 1.5 while it
+    /// converges within this many iterations and shrinks by (n_opt/n)^½ above it.
     #[serde(default = "default_n_opt")]
     pub n_opt: usize,
     /// Reject a step in which more contacts than this newly damage (default 10).
@@ -252,7 +253,7 @@ fn default_tolerance() -> f64 {
     1e-6
 }
 fn default_n_opt() -> usize {
-    5
+    10
 }
 fn default_max_new_damaged() -> usize {
     10

@@ -1,0 +1,152 @@
+//! The main job: scenario → packing → model → solver → records and output files.
+//!
+//! Everything a run computes is written as it goes (`curve.csv` flushed per step, ParaView files
+//! every N steps); `summary.json` is written at the end, also when the solver fails, so a failed
+//! or killed run keeps everything computed so far.
+
+use crate::error::{ModelError, PackingError, ScenarioError, SolverError};
+use crate::implicit::{self, Observer, Outcome};
+use crate::model::Model;
+use crate::packing::{self, Packing, PackingSpec};
+use crate::record::{CurveWriter, StepRecord, Summary};
+use crate::scenario::{Scenario, SolverKind};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Anything that stops a job, with the file or stage at fault.
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    #[error(transparent)]
+    Packing(#[from] PackingError),
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Solver(#[from] SolverError),
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> JobError + '_ {
+    move |source| JobError::Io { path: path.to_path_buf(), source }
+}
+
+/// How to run.
+pub struct RunOptions<'a> {
+    pub out_dir: PathBuf,
+    pub solver: SolverKind,
+    pub threads: usize,
+    /// Called after every accepted step (progress display).
+    pub progress: Option<&'a mut dyn FnMut(&StepRecord, f64)>,
+}
+
+/// What a finished run reports.
+#[derive(Debug)]
+pub struct RunReport {
+    pub summary: Summary,
+    pub outcome: Outcome,
+    pub out_dir: PathBuf,
+}
+
+/// Generate the packing of a scenario and build its model.
+pub fn prepare(s: &Scenario) -> Result<(PackingSpec, Packing, Model), JobError> {
+    let spec = s.packing_spec();
+    let packing = packing::generate(&spec)?;
+    let model = Model::build(s, &packing)?;
+    model.check_support()?;
+    Ok((spec, packing, model))
+}
+
+/// Write `packing.csv`, `packing.json` and `packing.svg` into `dir`.
+pub fn write_packing_files(dir: &Path, spec: &PackingSpec, p: &Packing) -> Result<packing::PackingSummary, JobError> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let summary = packing::summarize(spec, p);
+    let csv = dir.join("packing.csv");
+    crate::output::packing::write_packing_csv(&csv, p).map_err(io(&csv))?;
+    let json = dir.join("packing.json");
+    crate::output::packing::write_packing_json(&json, &summary).map_err(io(&json))?;
+    let svg = dir.join("packing.svg");
+    crate::output::packing::write_packing_svg(&svg, spec, p).map_err(io(&svg))?;
+    Ok(summary)
+}
+
+/// Observer writing the curve as the run goes.
+struct Files<'a, 'b> {
+    curve: CurveWriter,
+    curve_path: PathBuf,
+    peak: f64,
+    progress: &'b mut Option<&'a mut dyn FnMut(&StepRecord, f64)>,
+}
+
+impl Observer for Files<'_, '_> {
+    fn on_step(&mut self, _model: &Model, _u: &[f64], r: &StepRecord, new_peak: bool) -> Result<(), SolverError> {
+        self.curve
+            .push(r)
+            .map_err(|e| SolverError::Output(format!("{}: {e}", self.curve_path.display())))?;
+        if new_peak {
+            self.peak = r.load_kn;
+        }
+        if let Some(p) = self.progress.as_mut() {
+            p(r, self.peak);
+        }
+        Ok(())
+    }
+}
+
+/// Run a scenario end to end. A solver failure is returned as an error after `summary.json`
+/// (with `completed = false`) and everything before it are on disk.
+pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
+    let start = Instant::now();
+    let dir = opts.out_dir.clone();
+    std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+    let (spec, p, mut model) = prepare(s)?;
+    write_packing_files(&dir, &spec, &p)?;
+    let curve_path = dir.join("curve.csv");
+    let curve = CurveWriter::create(&curve_path).map_err(io(&curve_path))?;
+    let mut files = Files { curve, curve_path, peak: 0.0, progress: &mut opts.progress };
+    let par = if opts.threads > 1 { faer::Par::rayon(opts.threads) } else { faer::Par::Seq };
+    let outcome = match opts.solver {
+        SolverKind::Implicit => {
+            let mut settings = implicit::Settings::from_scenario(s, &model);
+            settings.par = par;
+            implicit::run(&mut model, &settings, &mut files)?
+        }
+        SolverKind::Explicit => {
+            return Err(JobError::Solver(SolverError::Output(
+                "the explicit solver is not available in this build".into(),
+            )))
+        }
+    };
+    let mut summary = Summary {
+        scenario: s.name.clone(),
+        solver: match opts.solver {
+            SolverKind::Implicit => "implicit".into(),
+            SolverKind::Explicit => "explicit".into(),
+        },
+        seed: s.seed,
+        particles: model.particles,
+        bar_segments: model.segments,
+        contacts: model.count(crate::interaction::Kind::ParticleParticle),
+        dofs: model.n_eq(),
+        completed: outcome.completed,
+        stop_reason: outcome.stop_reason.clone(),
+        time_assembly_s: outcome.timings.assembly,
+        time_factorization_s: outcome.timings.factorization,
+        time_solve_s: outcome.timings.solve,
+        time_laws_s: outcome.timings.laws,
+        ..Summary::default()
+    };
+    summary.fill_from_records(&outcome.records);
+    summary.factorizations = outcome.factorizations;
+    summary.wall_s = start.elapsed().as_secs_f64();
+    if let Some(f) = &outcome.failure {
+        summary.stop_reason = format!("solver failure: {f}");
+    }
+    let sp = dir.join("summary.json");
+    summary.write(&sp).map_err(io(&sp))?;
+    if let Some(f) = outcome.failure {
+        return Err(JobError::Solver(f));
+    }
+    Ok(RunReport { summary, outcome, out_dir: dir })
+}
