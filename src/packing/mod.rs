@@ -4,6 +4,26 @@
 //! Input is a [`PackingSpec`] (built from a scenario by `Scenario::packing_spec`); output a
 //! [`Packing`], a purely geometric description that `model` turns into bodies and interactions.
 //! Deterministic: the same spec (seed included) gives the same packing bit for bit.
+//!
+//! One stage per file:
+//!
+//! | file | stage | source |
+//! |---|---|---|
+//! | `validate.rs` | reject impossible specs with a message naming the field | — |
+//! | `aggregate.rs` | random sequential insertion, largest class first | paper §2.2, SPEC §4.1 |
+//! | `filler.rs` | fillers at `(1 − b) R_f`, lowest feasible tangent position first | SPEC §4.2 |
+//! | `compact.rs` | choice of `b`, inflation, relaxation, jam handling | SPEC §4.2 |
+//! | `relax.rs` | FIRE minimisation of the overlap energy | SPEC §4.2 |
+//! | `contacts.rs`, `triangulation.rs` | Delaunay contacts and their clean-up rules | SPEC §4.3 |
+//! | [`reinforcement`] | bar segments, joints, bar–particle interfaces | SPEC §2, §3.3, §4.4 |
+//! | [`plates`] | plates and plate–particle ties | SPEC §3.4 |
+//! | [`summary`] | counts, fractions, coordination, overlap | SPEC §4, §8 |
+//! | `geometry.rs`, `grid.rs`, `pairs.rs` | specimen and notch, cell grid, near pairs | — |
+//! | `tuning.rs` | every numerical knob with the reason for its default | — |
+//!
+//! Measured (seed 1, release build, 2-core machine): the Bosco beam (700 × 100 mm) gives
+//! 497 aggregates + 3084 fillers at φ = 0.834 in about 0.2 s; the Bazant–Kazemi d = 81.28 mm
+//! beam 2360 aggregates of 15 549 particles at φ = 0.838 in about 0.6 s.
 
 mod aggregate;
 mod compact;

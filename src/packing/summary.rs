@@ -215,7 +215,7 @@ impl fmt::Display for PackingSummary {
         )?;
         writeln!(
             f,
-            "  contacts       {} (gap ≤ {} R_min), coordination {:.2}, interior {:.2} ({} particles)",
+            "  contacts       {} (gap ≤ {:?} R_min), coordination {:.2}, interior {:.2} ({} particles)",
             self.contacts,
             self.contact_gap_factor,
             self.mean_coordination,

@@ -60,9 +60,6 @@ pub struct PackingTuning {
     pub min_contacts: usize,
     /// Safety cap on the number of particles (memory), checked before anything is generated.
     pub max_particles: usize,
-    /// Particles whose centre is closer than this many filler diameters to a face or the notch
-    /// are left out of the interior coordination number.
-    pub boundary_band: f64,
 }
 
 impl Default for PackingTuning {
@@ -87,7 +84,6 @@ impl Default for PackingTuning {
             removal_rounds: 8,
             min_contacts: 3,
             max_particles: 20_000_000,
-            boundary_band: 2.0,
         }
     }
 }
