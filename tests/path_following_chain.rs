@@ -103,3 +103,63 @@ fn softening_contact_in_series_snaps_back_iff_the_spring_is_softer_than_the_slop
         }
     }
 }
+
+/// The chain of 20 with an elastic–plastic bar in parallel: cracking peak, snap-back, elastic
+/// re-hardening as the bar takes the load, yield plateau — every point on
+/// `P = P_chain(δ) + min(k_b δ, F_y)`.
+#[test]
+fn reinforced_weak_link_cracks_snaps_back_rehardens_and_yields() {
+    let n = 20;
+    let (kb, fy) = (2.0e3, 300.0);
+    let mut m = chain(n, n / 2, Some((kb, fy)));
+    let s = Settings { max_deflection: 0.3, ..settings(Control::Auto) };
+    let out = run(&mut m, &s, &mut NoObserver).unwrap();
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    assert!(out.completed, "{}", out.stop_reason);
+    let s0 = 0.99 * T0;
+    for r in &out.records {
+        let d = r.deflection_mm;
+        let p = r.load_kn * 1e3;
+        let pc = p - (kb * d).min(fy);
+        let expected_d = if r.damaged_contacts == 0 {
+            n as f64 * pc / K
+        } else if pc > 1e-6 * T0 {
+            (n as f64 - 1.0) * pc / K + s0 / K + softening_opening(s0, G, pc)
+        } else {
+            d
+        };
+        assert!((d - expected_d).abs() <= 1e-5 * expected_d.max(1e-3), "step {}: δ {d} vs {expected_d} (P {p})", r.step);
+        assert!(r.energy_error.abs() < 1e-3);
+    }
+    assert!(out.records.iter().any(|r| r.snap_back == 1), "snap-back followed");
+    let last = out.records.last().unwrap();
+    assert!((last.load_kn * 1e3 - fy).abs() < 1e-6 * fy, "yield plateau reached: {}", last.load_kn);
+    let trough = out.records.iter().map(|r| r.load_kn).fold(f64::INFINITY, f64::min);
+    assert!(trough * 1e3 < 0.5 * fy, "the load fell after cracking before re-hardening: {trough}");
+}
+
+/// A Mohr–Coulomb contact under constant compression N: stick until C0 + μN, softening to pure
+/// friction μN, energy balance with the damage and friction work (SPEC §3.1).
+#[test]
+fn mohr_coulomb_patch_under_constant_compression() {
+    let n_force = 2000.0;
+    let law = patch_law();
+    let mut m = shear_patch(n_force);
+    let s = Settings { max_deflection: 0.2, min_load_fraction: 0.0, ..settings(Control::Auto) };
+    let out = run(&mut m, &s, &mut NoObserver).unwrap();
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    let peak = out.records.iter().map(|r| r.load_kn).fold(0.0, f64::max) * 1e3;
+    let onset = law.shear.s0 + law.mu * n_force;
+    assert!(peak <= onset * (1.0 + 1e-6) && peak > 0.99 * onset, "peak {peak} vs C0 + μN = {onset}");
+    let last = out.records.last().unwrap();
+    assert!((last.load_kn * 1e3 - law.mu * n_force).abs() < 1e-6 * law.mu * n_force, "residual {}", last.load_kn);
+    for r in &out.records {
+        assert!(r.energy_error.abs() < 1e-3, "step {}: energy error {}", r.step, r.energy_error);
+    }
+    let h = &m.interactions[0].committed;
+    assert_eq!(h.damage, 1.0);
+    assert!(h.dissipated_friction > 0.0);
+    // once broken, every further friction work increment is μN |Δδ_p|: check on the total
+    let total = last.dissipated_j * 1e3;
+    assert!((total - h.dissipated()).abs() < 1e-9 * total);
+}

@@ -236,7 +236,7 @@ impl<'a> State<'a> {
             let ev = self.evaluate(&u, self.s.lock_damage);
             self.u = u;
             for e in 0..n {
-                self.r[e] = self.lam * self.model.load[e] - self.f_int[e];
+                self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
             }
             let c = con.value_and_gradient(self.model, &self.u, u0, &mut self.h);
             let g = c - dtau;
@@ -305,12 +305,41 @@ impl<'a> State<'a> {
         )))
     }
 
+    /// Equilibrium under the dead load alone (λ = 0), committed as the starting state.
+    fn settle_dead_load(&mut self) -> Result<(), SolverError> {
+        let n = self.n;
+        for it in 0..self.s.max_iterations {
+            let u = std::mem::take(&mut self.u);
+            self.evaluate(&u, false);
+            self.u = u;
+            for e in 0..n {
+                self.r[e] = self.model.dead_load[e] - self.f_int[e];
+            }
+            let (rt, rr) = self.residual_norms();
+            let fref = self.model.dead_load.iter().map(|v| v * v).sum::<f64>().sqrt().max(self.f_scale);
+            if it > 0 && rt <= self.s.tolerance * fref && rr <= self.s.tolerance * fref * self.model.mean_radius {
+                self.model.commit();
+                return Ok(());
+            }
+            self.du_ii.copy_from_slice(&self.r);
+            self.system.solve_in_place(&mut self.du_ii, 1)?;
+            for e in 0..n {
+                self.u[e] += self.du_ii[e];
+            }
+        }
+        Err(SolverError::NoConvergence {
+            step: 0,
+            load_kn: 0.0,
+            deflection_mm: 0.0,
+            reason: "no equilibrium under the dead load".into(),
+        })
+    }
+
     /// Step limits on new damage (SPEC §5).
     fn check_limits(&self, audit: &Audit, u0: &[f64], lam0: f64) -> Result<(), StepFailure> {
         // energy of the step: the trapezoidal external work must match the laws' stored and
         // dissipated energy (a step across a kink of many envelopes, or a spurious branch, fails)
-        let du: f64 = self.model.load.iter().zip(self.u.iter().zip(u0)).map(|(f, (a, b))| f * (a - b)).sum();
-        let w = audit.work + 0.5 * (lam0 + self.lam) * du;
+        let w = audit.work + step_work(self.model, &self.u, u0, lam0, self.lam);
         let stored: f64 = self.model.interactions.iter().map(|i| i.response.stored).sum();
         let dissipated: f64 = self.model.interactions.iter().map(|i| i.trial.dissipated()).sum();
         let step_error = (w - stored - dissipated) - audit.error;
@@ -352,33 +381,39 @@ struct Audit {
     error: f64,
 }
 
-/// Load per unit `f̂` at which the first interaction reaches its elastic limit, from the linear
-/// response `u1` to `f̂` (the model is evaluated at `u1`).
-fn first_damage_load(model: &Model) -> f64 {
-    let mut lam = f64::INFINITY;
-    for i in &model.interactions {
-        let f = i.response.force;
-        match &i.law {
-            Law::MohrCoulomb(l) => {
-                if f[0] > 0.0 {
-                    lam = lam.min(l.tension.s0 / f[0]);
-                }
-                let n = (-f[0]).max(0.0);
-                // shear onset C0 + μN grows with the load: solve |F_s| λ = C0 + μ N λ
-                let excess = f[1].abs() - l.mu * n;
-                if excess > 0.0 {
-                    lam = lam.min(l.shear.s0 / excess);
-                }
-            }
-            Law::ElastoPlastic(l) => {
-                if f[0].abs() > 0.0 && l.f_max.is_finite() {
-                    lam = lam.min(l.f_max / f[0].abs());
-                }
-            }
-            Law::Elastic(_) => {}
+/// Load per unit `f̂` at which the first interaction starts to damage, slip or yield along
+/// `u_base + λ u1` (the linear response `u1` to `f̂`), by bisection on λ; ∞ if none does.
+fn first_damage_load(st: &mut State, u_base: &[f64], u1: &[f64]) -> f64 {
+    let mut trial = vec![0.0; u1.len()];
+    let mut leaves_elastic = |st: &mut State, lam: f64| {
+        for ((t, b), d) in trial.iter_mut().zip(u_base).zip(u1) {
+            *t = b + lam * d;
+        }
+        let ev = st.evaluate(&trial, false);
+        ev.damaging > 0 || ev.slipping > 0
+    };
+    let (mut lo, mut hi) = (0.0, st.f_scale.max(1e-9));
+    let mut found = false;
+    for _ in 0..200 {
+        if leaves_elastic(st, hi) {
+            found = true;
+            break;
+        }
+        lo = hi;
+        hi *= 2.0;
+    }
+    if !found {
+        return f64::INFINITY;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if leaves_elastic(st, mid) {
+            hi = mid;
+        } else {
+            lo = mid;
         }
     }
-    lam
+    lo
 }
 
 /// Follow the load path of `model` (SPEC §5). Everything is reported to `obs` as it converges;
@@ -432,15 +467,18 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
             .collect();
         if g.is_empty() { 1.0 } else { g.iter().sum::<f64>() / g.len() as f64 }
     };
-    // elastic response to f̂, first-damage load
+    // equilibrium under the dead load alone (λ = 0), then the elastic response to f̂
     let zero = vec![0.0; n];
     st.evaluate(&zero, false);
     st.factor_current()?;
     st.factored_at = Some(0);
     let u1 = st.du_i.clone();
-    st.evaluate(&u1, false);
-    let lam_crit = first_damage_load(st.model);
-    st.evaluate(&zero, false);
+    if st.model.dead_load.iter().any(|&v| v != 0.0) {
+        st.settle_dead_load()?;
+    }
+    let u_base = st.u.clone();
+    let lam_crit = first_damage_load(&mut st, &u_base, &u1);
+    st.evaluate(&u_base, false);
     let lam1 = if lam_crit.is_finite() { settings.first_step_fraction * lam_crit } else { 1.0 };
     let gauge_rate = |kind: ControlKind, model: &Model| -> f64 {
         match kind {
@@ -470,8 +508,10 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
     let mut first = true;
 
     let mut records: Vec<StepRecord> = Vec::new();
-    let mut w_ext = 0.0;
-    let mut audit = Audit::default();
+    // a dead load is taken as applied gradually before the path starts: its work so far equals
+    // the energy stored under it
+    let mut w_ext: f64 = st.model.interactions.iter().map(|i| i.committed_stored).sum();
+    let mut audit = Audit { work: w_ext, error: 0.0 };
     let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
     let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
     let mut rising = 0usize;
@@ -562,8 +602,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         st.model.commit();
         let dissipated: f64 = st.model.dissipated().iter().sum();
         let d_step = dissipated - d_before;
-        let du: f64 = st.model.load.iter().zip(st.u.iter().zip(&u0)).map(|(f, (a, b))| f * (a - b)).sum();
-        w_ext += 0.5 * (lam0 + st.lam) * du;
+        w_ext += step_work(st.model, &st.u, &u0, lam0, st.lam);
         let stored: f64 = st.model.interactions.iter().map(|i| i.committed_stored).sum();
         let defl = st.model.deflection.value(&st.u);
         let defl0 = st.model.deflection.value(&u0);
@@ -687,6 +726,16 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         timings: st.timings,
         factorizations,
     })
+}
+
+/// External work of a step: trapezoidal on the proportional load, exact on the dead load.
+fn step_work(model: &Model, u: &[f64], u0: &[f64], lam0: f64, lam: f64) -> f64 {
+    let mut w = 0.0;
+    for e in 0..u.len() {
+        let du = u[e] - u0[e];
+        w += (0.5 * (lam0 + lam) * model.load[e] + model.dead_load[e]) * du;
+    }
+    w
 }
 
 fn positive(v: f64, fallback: f64) -> f64 {

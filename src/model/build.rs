@@ -65,7 +65,9 @@ impl Model {
             1.0
         };
         let prescribed = vec![[0.0; 3]; bodies.len()];
+        let dead_load = vec![0.0; dofs.n_eq];
         Ok(Model {
+            dead_load,
             prescribed,
             bodies,
             dofs,

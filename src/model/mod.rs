@@ -93,6 +93,8 @@ pub struct Model {
     pub segments: usize,
     /// Values of the fixed DOFs per body (zero unless a test prescribes a displacement).
     pub prescribed: Vec<[f64; 3]>,
+    /// Constant (dead) load over the equations, applied in full from the start (N, N·mm).
+    pub dead_load: Vec<f64>,
 }
 
 impl Model {

@@ -71,3 +71,21 @@ pub fn softening_opening(s0: f64, g: f64, p: f64) -> f64 {
         wc - p * (wc - w1) / (0.25 * s0)
     }
 }
+
+/// Two discs in contact along x (disc 0 fixed, disc 1 free in ux and uy) pressed together by a
+/// constant force `n` and sheared by the proportional load along y. Table 1 law.
+pub fn shear_patch(n: f64) -> Model {
+    let bodies: Vec<Body> = (0..2).map(disc).collect();
+    let fixed = vec![[true; 3], [false, false, true]];
+    let law = MohrCoulomb::for_discs(R, R, 2.0 * R, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75);
+    let inter = vec![contact(0, 1, Law::MohrCoulomb(law))];
+    let load = [(1, 1, 1.0)];
+    let mut m = Model::from_parts(bodies, &fixed, inter, &load, &load, None, 150.0).unwrap();
+    m.dead_load[0] = -n; // equation 0 is ux of disc 1
+    m
+}
+
+/// The Table 1 law of `shear_patch`.
+pub fn patch_law() -> MohrCoulomb {
+    MohrCoulomb::for_discs(R, R, 2.0 * R, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75)
+}
