@@ -150,6 +150,7 @@ fn svg_draws_every_body_with_a_legend() {
         "bar segment",
         "support plate",
         "loading plate",
+        "contact",
     ] {
         assert!(
             svg.contains(&format!(">{label}</text>")),

@@ -138,6 +138,7 @@ pub fn packing_svg(spec: &PackingSpec, packing: &Packing) -> String {
     }
     let _ = writeln!(s, "</g>");
     if packing.contacts.len() <= MAX_DRAWN_CONTACTS {
+        // Drawn before the bars and plates, over the discs.
         let _ = writeln!(
             s,
             r#"<g stroke="{CONTACT}" stroke-width="{:.3}" stroke-opacity="0.6">"#,
@@ -187,7 +188,8 @@ pub fn packing_svg(spec: &PackingSpec, packing: &Packing) -> String {
             2.0 * p.half_width
         );
     }
-    legend(&mut s, margin, margin + d + 0.5 * margin, l);
+    let contacts_drawn = packing.contacts.len() <= MAX_DRAWN_CONTACTS;
+    legend(&mut s, margin, margin + d + 0.5 * margin, l, contacts_drawn);
     let _ = writeln!(s, "</svg>");
     s
 }
@@ -208,11 +210,17 @@ fn legend_font(width: f64) -> f64 {
     width / LEGEND.len() as f64 / 9.0
 }
 
-/// A row of swatches with labels under the specimen, starting at `(x0, y0)`.
-fn legend(s: &mut String, x0: f64, y0: f64, width: f64) {
+/// A row of swatches with labels under the specimen, starting at `(x0, y0)`; the contact entry
+/// only when contacts are drawn.
+fn legend(s: &mut String, x0: f64, y0: f64, width: f64, contacts: bool) {
     let font = legend_font(width);
     let step = width / LEGEND.len() as f64;
-    for (k, (colour, label)) in LEGEND.iter().enumerate() {
+    let shown = if contacts {
+        LEGEND.len()
+    } else {
+        LEGEND.len() - 1
+    };
+    for (k, (colour, label)) in LEGEND.iter().take(shown).enumerate() {
         let x = x0 + k as f64 * step;
         let _ = writeln!(
             s,
