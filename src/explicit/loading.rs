@@ -1,0 +1,118 @@
+//! Displacement loading of the explicit solver (SPEC §6): the loading plate(s) move along the
+//! deflection gauge in prescribed increments, and the load is read from the reaction.
+//!
+//! The implicit solver loads the plate as a free body carrying `λ f̂` (SPEC §5). Here the
+//! equations of the deflection gauge `δ = Σ w_e u_e` (each loading plate's `uy`, weight ±1/n for
+//! n plates) are prescribed: `u_e = δ w_e / Σ w²`, so that every plate moves by `δ` along the
+//! load. The plates' other DOFs stay free. The load is the least-squares projection of the
+//! internal force on the prescribed equations onto the load pattern,
+//! `P = Σ_e f_int,e f̂_e / Σ_e f̂_e²`: at equilibrium of the implicit problem `f_int = λ f̂` on
+//! those equations, so `P = λ` — for one plate exactly; for two plates (four-point bending) the
+//! plates move equally here while the implicit solver gives them equal forces, and `P` is then
+//! the total plate force, which equals `λ` when the response is symmetric.
+
+use crate::error::ModelError;
+use crate::law::Law;
+use crate::model::Model;
+
+/// The prescribed equations and the load read-out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loading {
+    /// `(equation, c_e)` with `u_e = δ c_e`, `c_e = w_e / Σ w²`.
+    pub prescribed: Vec<(usize, f64)>,
+    /// `(equation, f̂_e)` over the prescribed equations.
+    fhat: Vec<(usize, f64)>,
+    /// `Σ f̂_e²`.
+    fhat2: f64,
+}
+
+impl Loading {
+    /// The loading of `model`: its deflection gauge must be non-empty and its load pattern
+    /// `f̂` must vanish off the gauge's equations (it does for every built model: both are the
+    /// loading plates' `uy`).
+    pub fn from_model(model: &Model) -> Result<Loading, ModelError> {
+        let mut terms: Vec<(usize, f64)> = Vec::new();
+        for &(e, w) in &model.deflection.terms {
+            match terms.iter_mut().find(|t| t.0 == e) {
+                Some(t) => t.1 += w,
+                None => terms.push((e, w)),
+            }
+        }
+        terms.retain(|t| t.1 != 0.0);
+        let w2: f64 = terms.iter().map(|t| t.1 * t.1).sum();
+        if terms.is_empty() || !w2.is_normal() {
+            return Err(ModelError::Invalid(
+                "explicit solver: the model has no deflection gauge to prescribe".into(),
+            ));
+        }
+        for (e, &f) in model.load.iter().enumerate() {
+            if f != 0.0 && !terms.iter().any(|t| t.0 == e) {
+                return Err(ModelError::Invalid(format!(
+                    "explicit solver: the load pattern acts on equation {e}, which is not a \
+                     deflection-gauge equation; it cannot be applied as a prescribed displacement"
+                )));
+            }
+        }
+        let fhat: Vec<(usize, f64)> = terms.iter().map(|&(e, _)| (e, model.load[e])).collect();
+        let fhat2: f64 = fhat.iter().map(|t| t.1 * t.1).sum();
+        if !fhat2.is_normal() {
+            return Err(ModelError::Invalid(
+                "explicit solver: the load pattern is zero on the deflection gauge".into(),
+            ));
+        }
+        let prescribed = terms.iter().map(|&(e, w)| (e, w / w2)).collect();
+        Ok(Loading {
+            prescribed,
+            fhat,
+            fhat2,
+        })
+    }
+
+    /// The prescribed equations.
+    pub fn equations(&self) -> Vec<usize> {
+        self.prescribed.iter().map(|t| t.0).collect()
+    }
+
+    /// Set the prescribed equations of `u` for the deflection `delta`.
+    pub fn apply(&self, delta: f64, u: &mut [f64]) {
+        for &(e, c) in &self.prescribed {
+            u[e] = delta * c;
+        }
+    }
+
+    /// The load `P = Σ f_int,e f̂_e / Σ f̂_e²` over the prescribed equations (N).
+    pub fn load(&self, f_int: &[f64]) -> f64 {
+        self.fhat.iter().map(|&(e, f)| f_int[e] * f).sum::<f64>() / self.fhat2
+    }
+}
+
+/// Load multiplier at which the first interaction reaches its elastic limit, for a model
+/// evaluated at its linear response to the unit load `f̂` (tension `T0`, Mohr–Coulomb shear onset
+/// `C0 + μN` growing with the load, steel or bond plateau). Infinite when nothing can yield.
+pub fn first_limit_multiplier(model: &Model) -> f64 {
+    let mut lam = f64::INFINITY;
+    for i in &model.interactions {
+        let f = i.response.force;
+        let limit = match &i.law {
+            Law::MohrCoulomb(l) => {
+                let tension = if f[0] > 0.0 {
+                    l.tension.s0 / f[0]
+                } else {
+                    f64::INFINITY
+                };
+                // |F_s| λ = C0 + μ N λ
+                let excess = f[1].abs() - l.mu * (-f[0]).max(0.0);
+                let shear = if excess > 0.0 {
+                    l.shear.s0 / excess
+                } else {
+                    f64::INFINITY
+                };
+                tension.min(shear)
+            }
+            Law::ElastoPlastic(l) if f[0] != 0.0 && l.f_max.is_finite() => l.f_max / f[0].abs(),
+            _ => f64::INFINITY,
+        };
+        lam = lam.min(limit);
+    }
+    lam
+}

@@ -1,0 +1,126 @@
+//! Relax one increment: centred-difference cycles until the unbalanced-force ratio is below the
+//! tolerance, or a cycle cap.
+//!
+//! The ratio is measured like the implicit solver's residual (SPEC §5 "Convergence"):
+//! `max(‖F‖, ‖M‖/R̄) / F_ref` over the free equations, translations and rotations separately
+//! (moments over the mean particle radius `R̄`), with `F_ref = max(|P|, ‖f_ext‖, peak)` — `P` the
+//! current load, `peak` the largest load so far — never the current load alone, which goes to
+//! zero after the peak (a contact-force scale only when all three are zero). An increment has converged when the ratio is at
+//! most the tolerance *and* the kinetic energy is at most the tolerance times the stored energy
+//! (a state that crosses equilibrium at speed is not at rest).
+
+use super::damping::Damping;
+use super::integrate::Dynamics;
+use super::loading::Loading;
+use crate::model::Model;
+use std::time::Instant;
+
+/// When to stop relaxing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stop {
+    /// Unbalanced-force ratio to reach.
+    pub tolerance: f64,
+    /// Cycle cap.
+    pub max_cycles: usize,
+    /// Peak load so far (N), a floor of the reference force.
+    pub peak: f64,
+    /// Reference force when the load, the external force and the peak are all zero (N).
+    pub force_scale: f64,
+    /// Moments are divided by this length (mm) before they are compared with forces.
+    pub moment_arm: f64,
+    /// Growth of the ratio over its start value (and over 1) taken as divergence.
+    pub divergence: f64,
+}
+
+/// How a relaxation ended.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Relaxed {
+    /// Cycles done.
+    pub cycles: usize,
+    /// Final unbalanced-force ratio.
+    pub ratio: f64,
+    pub converged: bool,
+    /// The ratio grew without bound (unstable masses) or became non-finite.
+    pub diverged: bool,
+    /// Largest kinetic energy of the relaxation (N·mm).
+    pub peak_kinetic: f64,
+    /// Final kinetic energy (N·mm).
+    pub kinetic: f64,
+    /// Stored energy at the final state (N·mm).
+    pub stored: f64,
+    /// Load at the final state (N), 0 without a loading.
+    pub load: f64,
+    /// Seconds in law evaluations (`Model::evaluate`) and in the integration.
+    pub laws_s: f64,
+    pub integrate_s: f64,
+}
+
+/// `F_ref = max(|P|, ‖f_ext‖, peak)`, or the contact-force scale when all three are zero.
+pub fn reference(load: f64, f_ext: f64, stop: &Stop) -> f64 {
+    let r = load.abs().max(f_ext).max(stop.peak);
+    if r > 0.0 {
+        r
+    } else {
+        stop.force_scale
+    }
+}
+
+/// Unbalanced-force ratio of an evaluation (module documentation).
+pub fn ratio(force: f64, moment: f64, moment_arm: f64, f_ref: f64) -> f64 {
+    force.max(moment / moment_arm) / f_ref
+}
+
+/// Relax the current increment from the state in `dynamics` (the caller sets the prescribed
+/// displacements and the start state). The model is left evaluated at the final `u^n`, whose
+/// forces are in `dynamics.f_int`.
+pub fn relax(
+    model: &mut Model,
+    dynamics: &mut Dynamics,
+    damping: &Damping,
+    loading: Option<&Loading>,
+    stop: &Stop,
+) -> Relaxed {
+    let f_ext = dynamics.f_ext.iter().map(|f| f * f).sum::<f64>().sqrt();
+    let mut out = Relaxed::default();
+    let mut kinetic = dynamics.kinetic();
+    let mut first_ratio = f64::NAN;
+    let (mut laws_s, mut integrate_s) = (0.0, 0.0);
+    for cycle in 0..=stop.max_cycles {
+        let t = Instant::now();
+        let unb = dynamics.forces(model);
+        laws_s += t.elapsed().as_secs_f64();
+        let load = loading.map(|l| l.load(&dynamics.f_int)).unwrap_or(0.0);
+        let f_ref = reference(load, f_ext, stop);
+        let r = ratio(unb.force, unb.moment, stop.moment_arm, f_ref);
+        out = Relaxed {
+            cycles: cycle,
+            ratio: r,
+            converged: false,
+            diverged: false,
+            peak_kinetic: out.peak_kinetic.max(kinetic),
+            kinetic,
+            stored: unb.stored,
+            load,
+            laws_s,
+            integrate_s,
+        };
+        if first_ratio.is_nan() {
+            first_ratio = r;
+        }
+        if !r.is_finite() || r > stop.divergence * first_ratio.max(1.0) {
+            out.diverged = true;
+            return out;
+        }
+        if r <= stop.tolerance && kinetic <= stop.tolerance * unb.stored.abs() {
+            out.converged = true;
+            return out;
+        }
+        if cycle == stop.max_cycles {
+            break;
+        }
+        let t = Instant::now();
+        kinetic = dynamics.advance(damping);
+        integrate_s += t.elapsed().as_secs_f64();
+    }
+    out
+}
