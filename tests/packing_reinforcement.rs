@@ -7,11 +7,13 @@
 //!   its centre and the foot of the perpendicular lies on the bar; the segment is the one
 //!   holding the foot [paper §2.4, SPEC §3.3]. At most one interface per (bar, particle).
 //! * Segments without an interface are spanned by a grain interfaced with the same bar.
-//! * Ties: a particle whose centre x is within the plate and whose nearest edge is within one
-//!   filler diameter of the face [SPEC §3.4, nearest-edge reading decided in `packing::plates`].
+//! * Ties: particles whose centre x is within the plate: every one whose centre is within one
+//!   filler diameter of the face [SPEC §3.4] or whose edge is within half a filler diameter of it
+//!   (large grains touching the face), and the first layer where it stands off the face; never
+//!   one with its edge farther than a filler diameter [decided in `packing::plates`].
 
 use rcdem::packing::{
-    generate, plates::is_tied, segment_count, summarize, unattached_segments, AggregateSpec,
+    generate, plates::tied_particles, segment_count, summarize, unattached_segments, AggregateSpec,
     BarSpec, Face, Packing, PackingSpec, PlateRole, PlateSpec,
 };
 use std::collections::BTreeSet;
@@ -202,19 +204,37 @@ fn plates_tie_the_particles_beneath_them() {
         assert_eq!(pl.y_face, face_y);
         let tied: BTreeSet<usize> = p.ties.iter().filter(|t| t.0 == k).map(|t| t.1).collect();
         assert!(tied.len() >= 3, "plate {k} ties {} particles", tied.len());
+        let d_f = s.filler_diameter_mm;
         for (m, q) in p.particles.iter().enumerate() {
             let inside = (q.x - pl.x).abs() <= pl.half_width;
-            let edge_gap = (q.y - face_y).abs() - q.r;
-            let rule = inside && edge_gap <= s.filler_diameter_mm;
-            assert_eq!(tied.contains(&m), rule, "plate {k}, particle {m}");
-            assert_eq!(is_tied(pl, q, s.filler_diameter_mm), rule);
+            let to_face = (q.y - face_y).abs();
+            // SPEC §3.4's set, and the grains touching the face, are tied.
+            if inside && (to_face <= d_f || to_face - q.r <= 0.5 * d_f) {
+                assert!(
+                    tied.contains(&m),
+                    "plate {k}: particle {m} next to the face not tied"
+                );
+            }
+            // Nothing outside the plate or farther than a filler diameter is.
+            if tied.contains(&m) {
+                assert!(
+                    inside && to_face - q.r <= d_f,
+                    "plate {k}: particle {m} tied"
+                );
+            }
         }
-        // Every particle whose centre is within one filler diameter of the face is tied
-        // (SPEC §3.4's own set).
-        assert!(p.particles.iter().enumerate().all(|(m, q)| {
-            !((q.x - pl.x).abs() <= pl.half_width && (q.y - face_y).abs() <= s.filler_diameter_mm)
-                || tied.contains(&m)
-        }));
+        // About one layer: at most one tie per half filler diameter of plate width, plus the
+        // particles straddling the sampling lines.
+        assert!(
+            (tied.len() as f64) <= 2.0 * pl.half_width / (0.5 * d_f) + 2.0,
+            "plate {k}: {} ties over {} mm",
+            tied.len(),
+            2.0 * pl.half_width
+        );
+        assert_eq!(
+            tied_particles(pl, &p.particles, d_f),
+            tied.iter().copied().collect::<Vec<_>>()
+        );
     }
     assert!(p.ties.windows(2).all(|w| w[0] < w[1]));
 }
@@ -229,7 +249,11 @@ fn full_width_plates_of_a_uniaxial_test() {
     ];
     let p = generate(&s).unwrap();
     let sum = summarize(&s, &p);
-    // About one particle per filler diameter along each face, at least.
-    assert!(sum.ties_per_plate.iter().all(|&t| t >= 150), "{sum}");
+    // One layer: about one particle per filler diameter along each face (300 mm, d_f = 2 mm),
+    // not two.
+    assert!(
+        sum.ties_per_plate.iter().all(|&t| (130..=220).contains(&t)),
+        "{sum}"
+    );
     assert_eq!(sum.bar_segments, 0);
 }

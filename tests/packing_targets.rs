@@ -270,16 +270,29 @@ fn filler_only_block_is_dense_and_fully_connected() {
 #[test]
 fn a_larger_gap_factor_gives_more_contacts() {
     let mut s = calibration_block(2);
-    s.contact_gap_factor = 0.3;
-    let tight = summarize(&s, &generate(&s).unwrap());
+    s.contact_gap_factor = 0.1;
+    let p = generate(&s).unwrap();
+    let tight = summarize(&s, &p);
+    // At gap ≤ 0.1 R_min many fillers are rattlers (removed) and some aggregates need their
+    // smallest-gap Delaunay edges to reach 3 contacts.
+    let beyond_rule = p
+        .contacts
+        .iter()
+        .filter(|&&(i, j)| {
+            let (a, b) = (&p.particles[i], &p.particles[j]);
+            (a.x - b.x).hypot(a.y - b.y) - a.r - b.r > 0.1 * a.r.min(b.r)
+        })
+        .count();
+    assert!(beyond_rule > 0, "no aggregate was topped up");
     s.contact_gap_factor = 3.0;
     let wide = summarize(&s, &generate(&s).unwrap());
-    // SPEC §4.3 table: 4.9 at 0.3, 5.8 at 3.0.
+    // SPEC §4.3 table: 4.4 at 0.1, 5.8 at 3.0.
     assert!(
-        tight.mean_coordination < wide.mean_coordination - 0.4,
+        tight.mean_coordination < wide.mean_coordination - 1.0,
         "{} vs {}",
         tight.mean_coordination,
         wide.mean_coordination
     );
     assert!(tight.min_contacts >= 3 && wide.min_contacts >= 3);
+    assert!(tight.fillers < wide.fillers, "rattlers were not removed");
 }
