@@ -103,7 +103,8 @@ pub fn packing_svg(spec: &PackingSpec, packing: &Packing) -> String {
         s,
         r#"<rect x="0" y="0" width="{w:.3}" height="{h:.3}" fill="white"/>"#
     );
-    let line = 0.002 * l.max(d);
+    // Line widths scale with the filler, so that the discs stay readable at any size.
+    let line = 0.1 * spec.filler_diameter_mm;
     let _ = writeln!(
         s,
         r#"<rect x="{margin:.3}" y="{margin:.3}" width="{l:.3}" height="{d:.3}" fill="none" stroke="black" stroke-width="{line:.3}"/>"#
@@ -142,7 +143,7 @@ pub fn packing_svg(spec: &PackingSpec, packing: &Packing) -> String {
         let _ = writeln!(
             s,
             r#"<g stroke="{CONTACT}" stroke-width="{:.3}" stroke-opacity="0.6">"#,
-            0.25 * line
+            0.4 * line
         );
         for &(i, j) in &packing.contacts {
             if let (Some(a), Some(b)) = (packing.particles.get(i), packing.particles.get(j)) {

@@ -322,9 +322,12 @@ pub(crate) fn build_network(
         let agg: Vec<bool> = kept.iter().map(|&k| input.is_aggregate[k]).collect();
         if kept.len() < 3 {
             return Err(PackingError::Impossible(format!(
-                "contact network: only {} particles left; the specimen is too small for \
-                 filler_diameter_mm",
-                kept.len()
+                "contact network: only {} particles left after removing those with fewer than \
+                 {} contacts; the specimen is too small for its filler_diameter_mm, or \
+                 contact_gap_factor = {} too small",
+                kept.len(),
+                input.min_contacts,
+                input.gap_factor
             )));
         }
         let round = one_round(&x, &y, &r, &agg, input, domain)?;
