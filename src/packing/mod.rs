@@ -21,6 +21,22 @@
 //! | `geometry.rs`, `grid.rs`, `pairs.rs` | specimen and notch, cell grid, near pairs | — |
 //! | `tuning.rs` | every numerical knob with the reason for its default | — |
 //!
+//! Choices beyond SPEC §4 (each documented in its file):
+//! * area fractions are of the net area (specimen minus notch);
+//! * the filler shrink 0.085 is lowered when the area fraction predicted after inflation exceeds
+//!   0.838, or when a relaxation stalls (`compact.rs`): disordered discs jam near 0.84 and a
+//!   crystalline (filler-only) fill has no room to inflate;
+//! * the relaxation is FIRE with the faces and the notch as hard walls (every disc stays fully
+//!   inside), stopping at 1.8 % overlap (`relax.rs`);
+//! * the seed enters a filler-only fill through the first filler's position, not through an
+//!   ordering jitter, which would let disorder grow from grain boundaries (`filler.rs`);
+//! * boundary slivers: an edge is no contact when the disc of an opposite vertex crosses it, or
+//!   when it crosses the notch (`contacts.rs`);
+//! * plate ties: SPEC §3.4's set, plus grains touching the face and the first layer where it
+//!   stands off the face (`plates.rs`);
+//! * a bar segment whose foot points all fall in neighbouring segments has no interface and is
+//!   held by its joints ([`reinforcement`]).
+//!
 //! Measured (seed 1, release build, 2-core machine): the Bosco beam (700 × 100 mm) gives
 //! 497 aggregates + 3084 fillers at φ = 0.834 in about 0.2 s; the Bazant–Kazemi d = 81.28 mm
 //! beam 2360 aggregates of 15 549 particles at φ = 0.838 in about 0.6 s.
