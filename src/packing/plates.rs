@@ -2,7 +2,7 @@
 //!
 //! A plate lies on its face (`y_face = 0` bottom, `= depth` top), centred at `x_centre_mm`.
 //!
-//! **Tie rule [decided].** Only particles whose centre x lies within the plate's width and
+//! **Tie rule \[decided\].** Only particles whose centre x lies within the plate's width and
 //! whose nearest edge is within one filler diameter `d_f` of the face are candidates. Of those,
 //! a particle is tied if
 //! 1. its centre is within `d_f` of the face (SPEC §3.4 as written), or its nearest edge is

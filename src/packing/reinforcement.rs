@@ -6,7 +6,7 @@
 //! one segment of that bar only: the one holding the foot of the perpendicular from the centre
 //! (`|d_A| ≤ ℓ_A`) [paper: "only one contact is accepted between a given reinforcement bar … and
 //! a given particle"]. A centre whose foot falls beyond the bar's ends does not interact.
-//! Particles are not removed where the bar passes [paper].
+//! Particles are not removed where the bar passes \[paper\].
 //!
 //! **Segments without an interface.** Because each particle attaches to one segment only, a
 //! segment lying under a large grain whose foot point is in a neighbouring segment gets no
