@@ -1,40 +1,94 @@
 //! Near pairs of discs found with a cell grid (the Verlet list of the relaxation) and the
 //! overlap measure of SPEC §4.2: `(R_A + R_B − L) / min(R_A, R_B)`.
 
-use super::grid::CellGrid;
-
-/// All pairs `[i, j]`, `i < j`, with centre distance below `R_i + R_j + skin`, in increasing
-/// `i` then grid order (deterministic).
+/// All pairs `[i, j]`, `i < j`, with centre distance below `R_i + R_j + skin`, in a fixed
+/// order given by the cells (deterministic).
+///
+/// Discs are binned (counting sort) into square cells of side `2 R_max + skin`, so every pair
+/// lies in one cell or in two neighbouring ones, and each cell is compared with itself and its
+/// four forward neighbours only.
 pub(crate) fn pairs_within(x: &[f64], y: &[f64], r: &[f64], skin: f64) -> Vec<[u32; 2]> {
     let n = x.len();
     if n == 0 {
         return Vec::new();
     }
-    let (mut w, mut h, mut r_min, mut r_max) = (0.0f64, 0.0f64, f64::INFINITY, 0.0f64);
+    let (mut x_lo, mut y_lo, mut x_hi, mut y_hi, mut r_max) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+        0.0f64,
+    );
     for k in 0..n {
-        w = w.max(x[k] + r[k]);
-        h = h.max(y[k] + r[k]);
-        r_min = r_min.min(r[k]);
+        x_lo = x_lo.min(x[k]);
+        y_lo = y_lo.min(y[k]);
+        x_hi = x_hi.max(x[k]);
+        y_hi = y_hi.max(y[k]);
         r_max = r_max.max(r[k]);
     }
-    let cell = (2.0 * r_min + skin).max(1e-9);
-    let mut grid = CellGrid::new(w.max(cell), h.max(cell), cell, n);
-    for k in 0..n {
-        grid.insert(k, x[k], y[k], r[k]);
+    let h = (2.0 * r_max + skin).max(1e-9);
+    let nx = (((x_hi - x_lo) / h).floor() as usize + 1).min(1 << 20);
+    let ny = (((y_hi - y_lo) / h).floor() as usize + 1).min(1 << 20);
+    let cell_of = |k: usize| {
+        let i = (((x[k] - x_lo) / h) as usize).min(nx - 1);
+        let j = (((y[k] - y_lo) / h) as usize).min(ny - 1);
+        j * nx + i
+    };
+    // Counting sort of the discs by cell.
+    let mut start = vec![0u32; nx * ny + 1];
+    let cells: Vec<usize> = (0..n).map(cell_of).collect();
+    for &c in &cells {
+        start[c + 1] += 1;
     }
+    for c in 0..nx * ny {
+        start[c + 1] += start[c];
+    }
+    let mut fill = start.clone();
+    let mut sorted = vec![0u32; n];
+    for (k, &c) in cells.iter().enumerate() {
+        sorted[fill[c] as usize] = k as u32;
+        fill[c] += 1;
+    }
+    let members = |c: usize| &sorted[start[c] as usize..start[c + 1] as usize];
     let mut out = Vec::with_capacity(4 * n);
-    for i in 0..n {
-        let reach = r[i] + r_max + skin;
-        grid.for_each_near(x[i], y[i], reach, |j| {
-            if j <= i {
-                return;
+    let test = |a: u32, b: u32, out: &mut Vec<[u32; 2]>| {
+        let (i, j) = (a.min(b) as usize, a.max(b) as usize);
+        let lim = r[i] + r[j] + skin;
+        let (dx, dy) = (x[j] - x[i], y[j] - y[i]);
+        if dx * dx + dy * dy < lim * lim {
+            out.push([i as u32, j as u32]);
+        }
+    };
+    for cj in 0..ny {
+        for ci in 0..nx {
+            let here = members(cj * nx + ci);
+            for (s, &a) in here.iter().enumerate() {
+                for &b in &here[s + 1..] {
+                    test(a, b, &mut out);
+                }
             }
-            let lim = r[i] + r[j] + skin;
-            let (dx, dy) = (x[j] - x[i], y[j] - y[i]);
-            if dx * dx + dy * dy < lim * lim {
-                out.push([i as u32, j as u32]);
+            // Forward neighbours: east, north-west, north, north-east.
+            let mut others = [usize::MAX; 4];
+            if ci + 1 < nx {
+                others[0] = cj * nx + ci + 1;
             }
-        });
+            if cj + 1 < ny {
+                if ci > 0 {
+                    others[1] = (cj + 1) * nx + ci - 1;
+                }
+                others[2] = (cj + 1) * nx + ci;
+                if ci + 1 < nx {
+                    others[3] = (cj + 1) * nx + ci + 1;
+                }
+            }
+            for c in others.into_iter().filter(|&c| c != usize::MAX) {
+                for &a in here {
+                    for &b in members(c) {
+                        test(a, b, &mut out);
+                    }
+                }
+            }
+        }
     }
     out
 }
