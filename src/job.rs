@@ -8,6 +8,7 @@ use crate::error::{ModelError, PackingError, ScenarioError, SolverError};
 use crate::implicit::{self, Observer, Outcome};
 use crate::model::Model;
 use crate::packing::{self, Packing, PackingSpec};
+use crate::output::{cracks::write_cracks_svg, curve::write_curve_svg, vtk::VtkSeries};
 use crate::record::{CurveWriter, StepRecord, Summary};
 use crate::scenario::{Scenario, SolverKind};
 use std::path::{Path, PathBuf};
@@ -71,21 +72,36 @@ pub fn write_packing_files(dir: &Path, spec: &PackingSpec, p: &Packing) -> Resul
     Ok(summary)
 }
 
-/// Observer writing the curve as the run goes.
+/// Observer writing the curve and the ParaView series as the run goes.
 struct Files<'a, 'b> {
     curve: CurveWriter,
     curve_path: PathBuf,
+    vtk: VtkSeries,
+    vtk_every: usize,
+    /// The last peak written to the ParaView series.
+    vtk_peak: f64,
     peak: f64,
     progress: &'b mut Option<&'a mut dyn FnMut(&StepRecord, f64)>,
 }
 
 impl Observer for Files<'_, '_> {
-    fn on_step(&mut self, _model: &Model, _u: &[f64], r: &StepRecord, new_peak: bool) -> Result<(), SolverError> {
+    fn on_step(&mut self, model: &Model, u: &[f64], r: &StepRecord, new_peak: bool) -> Result<(), SolverError> {
         self.curve
             .push(r)
             .map_err(|e| SolverError::Output(format!("{}: {e}", self.curve_path.display())))?;
         if new_peak {
             self.peak = r.load_kn;
+        }
+        // ParaView: every `vtk_every` steps and at each new peak 2 % above the last one written
+        let periodic = self.vtk_every > 0 && r.step % self.vtk_every == 0;
+        let at_peak = new_peak && r.load_kn > 1.02 * self.vtk_peak;
+        if periodic || at_peak {
+            if at_peak {
+                self.vtk_peak = r.load_kn;
+            }
+            self.vtk
+                .write(r.step, r.load_kn, model, u)
+                .map_err(|e| SolverError::Output(format!("{}: {e}", self.vtk.dir().display())))?;
         }
         if let Some(p) = self.progress.as_mut() {
             p(r, self.peak);
@@ -104,7 +120,17 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     write_packing_files(&dir, &spec, &p)?;
     let curve_path = dir.join("curve.csv");
     let curve = CurveWriter::create(&curve_path).map_err(io(&curve_path))?;
-    let mut files = Files { curve, curve_path, peak: 0.0, progress: &mut opts.progress };
+    let vtk_dir = dir.join("vtk");
+    let vtk = VtkSeries::new(&vtk_dir).map_err(io(&vtk_dir))?;
+    let mut files = Files {
+        curve,
+        curve_path,
+        vtk,
+        vtk_every: s.solver.vtk_every,
+        vtk_peak: 0.0,
+        peak: 0.0,
+        progress: &mut opts.progress,
+    };
     let par = if opts.threads > 1 { faer::Par::rayon(opts.threads) } else { faer::Par::Seq };
     let outcome = match opts.solver {
         SolverKind::Implicit => {
@@ -145,6 +171,15 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     }
     let sp = dir.join("summary.json");
     summary.write(&sp).map_err(io(&sp))?;
+    // pictures and the last ParaView frame of the final (converged) state
+    let title = format!("{} ({}, seed {})", s.name, summary.solver, s.seed);
+    let cp = dir.join("curve.svg");
+    write_curve_svg(&cp, &title, &outcome.records).map_err(io(&cp))?;
+    let kp = dir.join("cracks.svg");
+    write_cracks_svg(&kp, &model, &outcome.u, &title).map_err(io(&kp))?;
+    if let Some(last) = outcome.records.last() {
+        files.vtk.write(last.step, last.load_kn, &model, &outcome.u).map_err(io(&vtk_dir))?;
+    }
     if let Some(f) = outcome.failure {
         return Err(JobError::Solver(f));
     }

@@ -41,6 +41,10 @@ pub struct Settings {
     pub first_step_fraction: f64,
     /// Size of the second step relative to the first.
     pub second_step_ratio: f64,
+    /// Optional cap on the step of the displacement-type controls (mm of the controlled gauge).
+    pub step_cap: Option<f64>,
+    /// Steps a fallback control is kept before the base control (CMOD) is tried again.
+    pub fallback_steps: usize,
     /// Parallelism of the factorization.
     pub par: Par,
 }
@@ -64,6 +68,8 @@ impl Default for Settings {
             refactor_every: 25,
             first_step_fraction: 0.9,
             second_step_ratio: 0.05,
+            step_cap: None,
+            fallback_steps: 5,
             par: Par::Seq,
         }
     }
@@ -145,6 +151,8 @@ enum StepFailure {
 struct Converged {
     iterations: usize,
     residual: f64,
+    /// Accepted at a stagnated residual within `LOOSE_FACTOR` of the tolerance.
+    loose: bool,
 }
 
 /// The state carried between steps.
@@ -166,6 +174,8 @@ struct State<'a> {
     peak: f64,
     timings: Timings,
     trace_iterations: bool,
+    /// Reject steps that close the crack mouth (auto control with CMOD as the base).
+    monotone_cmod: bool,
 }
 
 impl<'a> State<'a> {
@@ -228,6 +238,10 @@ impl<'a> State<'a> {
         };
         let mut last_active = (usize::MAX, usize::MAX);
         let (mut last_res, mut last_g) = (f64::NAN, f64::NAN);
+        let (mut best_res, mut best_it) = (f64::INFINITY, 0usize);
+        let mut balanced_count = 0usize;
+        let mut best_u = vec![0.0; n];
+        let mut best_lam = lam0;
         let mut refactored = false;
         let mut x = vec![0.0; n + 1];
         let mut f = vec![0.0; n + 1];
@@ -240,6 +254,9 @@ impl<'a> State<'a> {
             }
             let c = con.value_and_gradient(self.model, &self.u, u0, &mut self.h);
             let g = c - dtau;
+            // constraint tolerance: relative to the step, with the round-off floor of hᵀu
+            let round_off: f64 = 1e-14 * self.h.iter().zip(&self.u).map(|(a, b)| (a * b).abs()).sum::<f64>();
+            let gtol = (gtol_rel * dtau.abs()).max(round_off).max(f64::MIN_POSITIVE);
             let (rt, rr) = self.residual_norms();
             let fref = self.f_ref();
             let res = rt.max(rr / self.model.mean_radius) / fref;
@@ -252,16 +269,28 @@ impl<'a> State<'a> {
             }
             last_res = res;
             last_g = g;
-            if it > 0
+            let balanced = it > 0
                 && rt <= self.s.tolerance * fref
                 && rr <= self.s.tolerance * fref * self.model.mean_radius
-                && g.abs() <= gtol_rel * dtau.abs().max(f64::MIN_POSITIVE)
-                && active == last_active
-            {
-                return Ok(Converged { iterations: it, residual: res });
+                && g.abs() <= gtol;
+            balanced_count = if balanced { balanced_count + 1 } else { 0 };
+            // the active set must be unchanged, unless a contact sitting exactly on its envelope
+            // flickers between loading and unloading while the residual stays converged
+            if balanced && (active == last_active || balanced_count >= 3) {
+                return Ok(Converged { iterations: it, residual: res, loose: false });
             }
             last_active = active;
             if it == self.s.max_iterations {
+                break;
+            }
+            if it == 0 {
+                // the start of the step is the converged state, not a measure of progress
+            } else if res < best_res && g.abs() <= gtol * LOOSE_FACTOR {
+                best_res = res;
+                best_it = it;
+                best_u.copy_from_slice(&self.u);
+                best_lam = self.lam;
+            } else if it > best_it + STAGNATION_ITERATIONS {
                 break;
             }
             if res > 1e8 {
@@ -299,9 +328,20 @@ impl<'a> State<'a> {
             self.u.copy_from_slice(&next[..n]);
             self.lam = next[n] / scale_l;
         }
+        // a step whose residual stagnated within LOOSE_FACTOR of the tolerance is accepted at its
+        // best iterate and counted as loose (a contact on its envelope can make the iteration
+        // cycle just above the tolerance)
+        if best_res <= LOOSE_FACTOR * self.s.tolerance {
+            self.u.copy_from_slice(&best_u);
+            self.lam = best_lam;
+            let u = std::mem::take(&mut self.u);
+            self.evaluate(&u, self.s.lock_damage);
+            self.u = u;
+            return Ok(Converged { iterations: best_it, residual: best_res, loose: true });
+        }
         Err(StepFailure::NoConvergence(format!(
-            "no convergence within {} iterations (last residual {:.3e} F_ref, constraint residual {:.3e}, {} damaging / {} slipping contacts)",
-            self.s.max_iterations, last_res, last_g, last_active.0, last_active.1
+            "no convergence within {} iterations (best residual {best_res:.3e} F_ref, last {:.3e}, constraint residual {:.3e}, {} damaging / {} slipping contacts)",
+            self.s.max_iterations.min(best_it + STAGNATION_ITERATIONS), last_res, last_g, last_active.0, last_active.1
         )))
     }
 
@@ -337,6 +377,15 @@ impl<'a> State<'a> {
 
     /// Step limits on new damage (SPEC §5).
     fn check_limits(&self, audit: &Audit, u0: &[f64], lam0: f64) -> Result<(), StepFailure> {
+        // three-point bending: load–CMOD stays single-valued whatever control took the step
+        if self.monotone_cmod {
+            if let Some(g) = &self.model.cmod {
+                let (c0, c1) = (g.value(u0), g.value(&self.u));
+                if c1 < c0 {
+                    return Err(StepFailure::Limits(format!("CMOD decreased ({c0:.4e} → {c1:.4e} mm)")));
+                }
+            }
+        }
         // energy of the step: the trapezoidal external work must match the laws' stored and
         // dissipated energy (a step across a kink of many envelopes, or a spurious branch, fails)
         let w = audit.work + step_work(self.model, &self.u, u0, lam0, self.lam);
@@ -368,6 +417,15 @@ impl<'a> State<'a> {
         Ok(())
     }
 }
+
+/// Halvings of a step's own control before other controls are tried (auto).
+const OWN_HALVINGS: usize = 3;
+
+/// A step whose residual stagnates below this multiple of the tolerance is accepted as loose.
+const LOOSE_FACTOR: f64 = 10.0;
+
+/// A step is abandoned when its residual has not improved for this many iterations.
+const STAGNATION_ITERATIONS: usize = 40;
 
 /// A step is rejected when its energy balance error exceeds this fraction of the work so far.
 const STEP_ENERGY_TOLERANCE: f64 = 1e-4;
@@ -439,6 +497,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         peak: 0.0,
         timings: Timings::default(),
         trace_iterations: std::env::var("RCDEM_TRACE").map(|v| v == "2").unwrap_or(false),
+        monotone_cmod: false,
     };
     // force scale: a thousandth of the mean contact strength
     let strengths: Vec<f64> = st
@@ -515,6 +574,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
     let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
     let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
     let mut rising = 0usize;
+    let mut back_to_base = 0usize;
     let mut deflection_peak = 0.0;
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
@@ -523,7 +583,15 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
     'steps: for step in 1..=settings.max_steps {
         let u0 = st.u.clone();
         let lam0 = st.lam;
-        let kind_this = if first { first_kind } else { current };
+        let damaged_now = st.model.interactions.iter().any(|i| i.committed.damage > 0.0);
+        // dissipation control cannot start before damage exists (SPEC §5)
+        let kind_this = if first {
+            first_kind
+        } else if current == ControlKind::Dissipation && !damaged_now {
+            settings.base
+        } else {
+            current
+        };
         // Attempts: the step's control at Δτ, then (auto) every other usable control at its own
         // size; all of them halved together, up to `max_halvings` times (SPEC §5 step control).
         let damaged = st.model.interactions.iter().any(|i| i.committed.damage > 0.0);
@@ -548,10 +616,20 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         }
         let mut last_reason = String::new();
         let mut accepted = None;
-        'levels: for level in 0..=settings.max_halvings {
-            let f = 0.5f64.powi(level as i32);
+        // the step's own control is halved twice before the others are tried
+        let mut attempts: Vec<(ControlKind, f64, usize)> =
+            (0..OWN_HALVINGS.min(settings.max_halvings + 1)).map(|l| (kind_this, dtau, l)).collect();
+        for level in 0..=settings.max_halvings {
             for &(kind, size0) in &candidates {
-                let size = size0 * f;
+                if kind == kind_this && level < OWN_HALVINGS {
+                    continue;
+                }
+                attempts.push((kind, size0, level));
+            }
+        }
+        'levels: for &(kind, size0, level) in &attempts {
+            {
+                let size = size0 * 0.5f64.powi(level as i32);
                 let con = match kind {
                     ControlKind::LoadPoint => Constraint::gauge(kind, &st.model.deflection, n),
                     ControlKind::Cmod => match &st.model.cmod {
@@ -641,6 +719,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
             snap_back: snap as u8,
             kinetic_j: 0.0,
             step_size: used_size,
+            loose: conv.loose as u8,
         };
         if std::env::var_os("RCDEM_TRACE").is_some() {
             eprintln!(
@@ -669,9 +748,17 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         } else {
             dtau = used_size * factor;
         }
-        // a fallback control that worked is kept for the next step
+        // a fallback control that worked is kept for the next steps; under CMOD as the base
+        // control (three-point bending) CMOD is tried again after `fallback_steps`
         if used_kind != kind_this {
             current = used_kind;
+            back_to_base = settings.fallback_steps;
+        } else if auto && settings.base == ControlKind::Cmod && current != ControlKind::Cmod {
+            back_to_base = back_to_base.saturating_sub(1);
+            if back_to_base == 0 {
+                current = ControlKind::Cmod;
+                dtau = positive(last_incr[1], max_disp_step(current, st.model) * 0.02);
+            }
         }
         // switching (auto)
         if auto {
@@ -703,6 +790,9 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
             ControlKind::Local => f64::INFINITY,
         };
         dtau = dtau.min(cap);
+        if let (Some(c), ControlKind::LoadPoint | ControlKind::Cmod) = (settings.step_cap, current) {
+            dtau = dtau.min(c);
+        }
         // stop criteria
         if defl.abs() >= settings.max_deflection {
             completed = true;

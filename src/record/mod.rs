@@ -36,6 +36,8 @@ pub struct StepRecord {
     pub kinetic_j: f64,
     /// Size of the step in its control quantity.
     pub step_size: f64,
+    /// 1 when the step was accepted with a residual that stagnated within 10× the tolerance.
+    pub loose: u8,
 }
 
 /// Writes `curve.csv` row by row, flushing each row.
@@ -78,6 +80,8 @@ pub struct Summary {
     pub dissipated_j: f64,
     pub max_abs_energy_error: f64,
     pub snap_back_steps: usize,
+    /// Steps accepted with a stagnated residual within 10× the tolerance.
+    pub loose_steps: usize,
     pub completed: bool,
     pub stop_reason: String,
     pub wall_s: f64,
@@ -107,6 +111,7 @@ impl Summary {
         }
         self.max_abs_energy_error = records.iter().map(|r| r.energy_error.abs()).fold(0.0, f64::max);
         self.snap_back_steps = records.iter().filter(|r| r.snap_back == 1).count();
+        self.loose_steps = records.iter().filter(|r| r.loose == 1).count();
         self.rcdem_version = env!("CARGO_PKG_VERSION").to_string();
     }
 
