@@ -206,8 +206,8 @@ fn t_over(l: f64) -> f64 {
 }
 
 /// A simply supported lattice beam in three-point bending: `nx × ny` discs (Table 1 bonds,
-/// optionally jittered), two fixed support plates under the end discs of the bottom row and a
-/// free loading plate on the `2 k + 1` top discs at mid-span; load and gauge = the loading
+/// optionally jittered), two support plates under the end discs of the bottom row (the left one
+/// fixed, the right one a roller free along x) and a free loading plate on the `2 k + 1` top discs at mid-span; load and gauge = the loading
 /// plate's `uy`, downwards. Bodies: the discs, then the supports, then the loading plate.
 pub fn beam(
     nx: usize,
@@ -246,7 +246,7 @@ pub fn beam(
     }
     let mut fixed = vec![[false; 3]; bodies.len()];
     fixed[nd] = [true; 3];
-    fixed[nd + 1] = [true; 3];
+    fixed[nd + 1] = [false, true, true];
     let g = [(nd + 2, 1, -1.0)];
     Model::from_parts(bodies, &fixed, inter, &g, &g, None, T).unwrap()
 }

@@ -4,15 +4,15 @@
 use crate::interaction::Kind;
 use crate::model::Model;
 
-/// External work of an increment by the trapezoidal rule, `½ (P₀ + P₁) f̂·(u₁ − u₀)`, the same
-/// rule as the implicit solver (for the prescribed plate `f̂·Δu` is the deflection increment).
-pub fn work_increment(p0: f64, p1: f64, fhat: &[f64], u0: &[f64], u1: &[f64]) -> f64 {
-    let du: f64 = fhat
-        .iter()
-        .zip(u1.iter().zip(u0))
-        .map(|(f, (a, b))| f * (a - b))
-        .sum();
-    0.5 * (p0 + p1) * du
+/// External work of an increment, the same rule as the implicit solver: trapezoidal on the
+/// proportional load, `½ (P₀ + P₁) f̂·(u₁ − u₀)` (for the prescribed plate `f̂·Δu` is the
+/// deflection increment), exact on the dead load, `f_dead·(u₁ − u₀)`.
+pub fn work_increment(p0: f64, p1: f64, fhat: &[f64], dead: &[f64], u0: &[f64], u1: &[f64]) -> f64 {
+    let mut w = 0.0;
+    for (((f, d), a), b) in fhat.iter().zip(dead).zip(u1).zip(u0) {
+        w += (0.5 * (p0 + p1) * f + d) * (a - b);
+    }
+    w
 }
 
 /// `(W − E − D)/W`, 0 before any work.
@@ -53,8 +53,10 @@ mod tests {
 
     #[test]
     fn trapezoidal_work_and_error() {
-        let w = work_increment(1.0, 3.0, &[0.0, 1.0], &[5.0, 1.0], &[7.0, 1.5]);
+        let w = work_increment(1.0, 3.0, &[0.0, 1.0], &[0.0, 0.0], &[5.0, 1.0], &[7.0, 1.5]);
         assert_eq!(w, 1.0);
+        let w = work_increment(1.0, 3.0, &[0.0, 1.0], &[2.0, 0.0], &[5.0, 1.0], &[7.0, 1.5]);
+        assert_eq!(w, 5.0);
         assert_eq!(energy_error(2.0, 1.0, 0.5), 0.25);
         assert_eq!(energy_error(0.0, 1.0, 0.5), 0.0);
         assert!(quasi_static(0.01, 1.0, 0.05));

@@ -48,6 +48,8 @@ pub struct Dynamics {
     w_moment: Vec<f64>,
     /// Internal force of the previous cycle (adaptive damping only).
     f_prev: Vec<f64>,
+    /// Displacement when the motion was last stopped ([`Dynamics::rest`]).
+    u_rest: Vec<f64>,
     /// The next step starts from rest (half step, Underwood).
     from_rest: bool,
     /// Cycles since the model was built.
@@ -81,6 +83,7 @@ impl Dynamics {
             w_force,
             w_moment,
             f_prev: vec![0.0; n],
+            u_rest: vec![0.0; n],
             from_rest: true,
             cycles: 0,
         }
@@ -115,10 +118,20 @@ impl Dynamics {
             .count()
     }
 
-    /// Stop every motion; the next step is a half step from rest.
+    /// Stop every motion at the current displacement; the next step is a half step from rest.
     pub fn rest(&mut self) {
         self.v.fill(0.0);
+        self.u_rest.copy_from_slice(&self.u);
         self.from_rest = true;
+    }
+
+    /// Work of the external (dead) force since the last [`Dynamics::rest`], `f_ext·(u − u_rest)`.
+    pub fn external_work_since_rest(&self) -> f64 {
+        self.f_ext
+            .iter()
+            .zip(self.u.iter().zip(&self.u_rest))
+            .map(|(f, (u, u0))| f * (u - u0))
+            .sum()
     }
 
     /// Kinetic energy `½ Σ m v²` (N·mm) of the velocities `v^{n−½}`.

@@ -5,14 +5,13 @@
 //! equations of the deflection gauge `δ = Σ w_e u_e` (each loading plate's `uy`, weight ±1/n for
 //! n plates) are prescribed: `u_e = δ w_e / Σ w²`, so that every plate moves by `δ` along the
 //! load. The plates' other DOFs stay free. The load is the least-squares projection of the
-//! internal force on the prescribed equations onto the load pattern,
-//! `P = Σ_e f_int,e f̂_e / Σ_e f̂_e²`: at equilibrium of the implicit problem `f_int = λ f̂` on
-//! those equations, so `P = λ` — for one plate exactly; for two plates (four-point bending) the
+//! internal force less the dead load on the prescribed equations onto the load pattern,
+//! `P = Σ_e (f_int,e − f_dead,e) f̂_e / Σ_e f̂_e²`: at equilibrium of the implicit problem
+//! `f_int = λ f̂ + f_dead` on those equations, so `P = λ` — for one plate exactly; for two plates (four-point bending) the
 //! plates move equally here while the implicit solver gives them equal forces, and `P` is then
 //! the total plate force, which equals `λ` when the response is symmetric.
 
 use crate::error::ModelError;
-use crate::law::Law;
 use crate::model::Model;
 
 /// The prescribed equations and the load read-out.
@@ -24,6 +23,8 @@ pub struct Loading {
     fhat: Vec<(usize, f64)>,
     /// `Σ f̂_e²`.
     fhat2: f64,
+    /// Dead load on the prescribed equations, aligned with `fhat`.
+    dead: Vec<f64>,
 }
 
 impl Loading {
@@ -61,10 +62,15 @@ impl Loading {
             ));
         }
         let prescribed = terms.iter().map(|&(e, w)| (e, w / w2)).collect();
+        let dead = terms
+            .iter()
+            .map(|&(e, _)| model.dead_load.get(e).copied().unwrap_or(0.0))
+            .collect();
         Ok(Loading {
             prescribed,
             fhat,
             fhat2,
+            dead,
         })
     }
 
@@ -80,39 +86,13 @@ impl Loading {
         }
     }
 
-    /// The load `P = Σ f_int,e f̂_e / Σ f̂_e²` over the prescribed equations (N).
+    /// The load `P = Σ (f_int,e − f_dead,e) f̂_e / Σ f̂_e²` over the prescribed equations (N).
     pub fn load(&self, f_int: &[f64]) -> f64 {
-        self.fhat.iter().map(|&(e, f)| f_int[e] * f).sum::<f64>() / self.fhat2
+        self.fhat
+            .iter()
+            .zip(&self.dead)
+            .map(|(&(e, f), d)| (f_int[e] - d) * f)
+            .sum::<f64>()
+            / self.fhat2
     }
-}
-
-/// Load multiplier at which the first interaction reaches its elastic limit, for a model
-/// evaluated at its linear response to the unit load `f̂` (tension `T0`, Mohr–Coulomb shear onset
-/// `C0 + μN` growing with the load, steel or bond plateau). Infinite when nothing can yield.
-pub fn first_limit_multiplier(model: &Model) -> f64 {
-    let mut lam = f64::INFINITY;
-    for i in &model.interactions {
-        let f = i.response.force;
-        let limit = match &i.law {
-            Law::MohrCoulomb(l) => {
-                let tension = if f[0] > 0.0 {
-                    l.tension.s0 / f[0]
-                } else {
-                    f64::INFINITY
-                };
-                // |F_s| λ = C0 + μ N λ
-                let excess = f[1].abs() - l.mu * (-f[0]).max(0.0);
-                let shear = if excess > 0.0 {
-                    l.shear.s0 / excess
-                } else {
-                    f64::INFINITY
-                };
-                tension.min(shear)
-            }
-            Law::ElastoPlastic(l) if f[0] != 0.0 && l.f_max.is_finite() => l.f_max / f[0].abs(),
-            _ => f64::INFINITY,
-        };
-        lam = lam.min(limit);
-    }
-    lam
 }

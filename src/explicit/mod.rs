@@ -16,15 +16,19 @@
 //! - [`damping`]: Cundall local damping, Underwood adaptive damping.
 //! - [`integrate`]: the state and one centred-difference cycle.
 //! - [`relax`]: relax one increment to the tolerance.
+//! - [`increment`]: one increment: prediction, relaxation with restarts, damage limits.
 //! - [`loading`]: prescribed plate displacement, load read-out, first-limit estimate.
+//! - [`start`]: dead-load equilibrium, unit-load response, increment size.
 //! - [`audit`]: energy audit and status counts.
 
 pub mod audit;
 pub mod damping;
+pub mod increment;
 pub mod integrate;
 pub mod loading;
 pub mod masses;
 pub mod relax;
+pub mod start;
 
 pub use damping::{Damping, DampingSign};
 pub use integrate::Dynamics;
@@ -32,13 +36,13 @@ pub use loading::Loading;
 pub use masses::MassScaling;
 
 use crate::error::SolverError;
-use crate::implicit::linear::solve_linear;
 use crate::implicit::path::{Observer, Outcome, Timings};
 use crate::law::Law;
 use crate::model::Model;
 use crate::record::StepRecord;
 use crate::scenario::Scenario;
-use relax::{relax, Relaxed, Stop};
+use increment::{attempt, predict, Base, Prediction, Setup};
+use relax::Stop;
 use std::time::Instant;
 
 /// Settings of the explicit solver. Defaults in brackets.
@@ -73,6 +77,19 @@ pub struct ExplicitSettings {
     pub quasi_static_ratio: f64,
     /// A diverging increment is restarted with all masses doubled, at most this often [4].
     pub divergence_restarts: usize,
+    /// An increment in which a damage grows by more than this, or a contact goes from intact to
+    /// broken, is halved (the implicit solver's step limits) [0.25]. The next increment doubles
+    /// again, up to `increment`.
+    pub max_damage_increment: f64,
+    /// An increment that still breaks the limits at `increment / 2^max_halvings` is accepted as
+    /// a dynamic jump [6]. A jump is relaxed again with the laws committed whenever a damage has grown by
+    /// `dynamic_damage_step` (the history follows the dynamic path): a law booking a large damage
+    /// increase in one evaluation overestimates its damage work (by 8× for a contact that breaks
+    /// while sliding, measured on a lattice beam). Its masses come from the elastic stiffnesses
+    /// (cracks open and re-close during a jump). Its record has `control = dynamic`.
+    pub max_halvings: usize,
+    /// [0.05] See `max_halvings`.
+    pub dynamic_damage_step: f64,
 }
 
 impl Default for ExplicitSettings {
@@ -90,6 +107,9 @@ impl Default for ExplicitSettings {
             predictor: true,
             quasi_static_ratio: 0.05,
             divergence_restarts: 4,
+            max_damage_increment: 0.25,
+            max_halvings: 6,
+            dynamic_damage_step: 0.05,
         }
     }
 }
@@ -137,6 +157,10 @@ pub struct Report {
     pub not_quasi_static: usize,
     /// Increments restarted with doubled masses after diverging.
     pub restarts: usize,
+    /// Increment halvings on the damage limits.
+    pub halvings: usize,
+    /// Increments accepted as dynamic jumps.
+    pub dynamic: usize,
     /// Free equations without any stiffness (held in place), at the last mass update.
     pub massless: usize,
     /// Deflection increment used (mm).
@@ -147,8 +171,8 @@ impl Report {
     /// One line for the stop reason.
     pub fn summary(&self) -> String {
         format!(
-            "{} cycles, {} increment(s) at the cycle cap, {} not quasi-static, {} restart(s) with doubled masses",
-            self.cycles, self.capped, self.not_quasi_static, self.restarts
+            "{} cycles, {} increment(s) at the cycle cap, {} not quasi-static ({} dynamic jumps), {} halving(s), {} restart(s) with doubled masses",
+            self.cycles, self.capped, self.not_quasi_static, self.dynamic, self.halvings, self.restarts
         )
     }
 }
@@ -182,41 +206,15 @@ fn force_scale(model: &Model) -> f64 {
     }
 }
 
-/// The deflection increment and the linear response to a unit load (when computed).
-fn increment_and_elastic(
-    model: &mut Model,
-    settings: &ExplicitSettings,
-) -> Result<(f64, Option<Vec<f64>>), SolverError> {
-    if settings.increment.is_some() && !settings.predictor {
-        return Ok((settings.increment.unwrap_or(0.0), None));
-    }
-    let u1 = solve_linear(model, 1.0)?;
-    let lam = loading::first_limit_multiplier(model);
-    let zero = vec![0.0; model.n_eq()];
-    let mut f = vec![0.0; model.n_eq()];
-    model.rollback();
-    model.evaluate(&zero, false, &mut f);
-    let d1 = model.deflection.value(&u1);
-    let inc = match settings.increment {
-        Some(d) => d,
-        None if lam.is_finite() => settings.increment_fraction * lam * d1.abs(),
-        None if settings.max_deflection.is_finite() => settings.max_deflection / 100.0,
-        None => return Err(SolverError::Model(crate::error::ModelError::Invalid(
-            "explicit solver: nothing can yield and there is no max_deflection: set the increment"
-                .into(),
-        ))),
-    };
-    let elastic = if d1 != 0.0 && d1.is_finite() {
-        Some(u1.iter().map(|x| x / d1).collect())
-    } else {
-        None
-    };
-    Ok((inc, elastic))
-}
-
 /// As [`run`], also returning the [`Report`]. Timings: `laws` = law evaluations, `solve` =
 /// integration, `assembly` = mass updates, `factorization` = the linear solve that sizes the
-/// increments.
+/// increments and predicts the first one.
+///
+/// Start: the unit-load linear response `u1` (when the increment or the predictor needs it);
+/// with a dead load, equilibrium under it alone with the plate free (committed, as the implicit
+/// solver does; its work is the energy stored under it); the increment from the load at which an
+/// interaction first leaves its elastic range along `u_base + λ u1`. Then increments
+/// `δ_k = δ_base + k Δ` until a stop criterion.
 pub fn run_with_report(
     model: &mut Model,
     settings: &ExplicitSettings,
@@ -225,11 +223,76 @@ pub fn run_with_report(
     model.check_support()?;
     let loading = Loading::from_model(model)?;
     let n = model.n_eq();
+    let n_inter = model.interactions.len() as u64;
+    let f_scale = force_scale(model);
     let mut timings = Timings::default();
-    let t0 = Instant::now();
-    let (increment, elastic) = increment_and_elastic(model, settings)?;
-    timings.factorization += t0.elapsed().as_secs_f64();
-    let factorizations = elastic.is_some() as usize;
+    let mut report = Report::default();
+    let t = Instant::now();
+    let u1 = if settings.increment.is_none() || settings.predictor {
+        Some(start::unit_response(model)?)
+    } else {
+        None
+    };
+    timings.factorization += t.elapsed().as_secs_f64();
+    let factorizations = u1.is_some() as usize;
+    let moment_arm = model.mean_radius;
+    let stop = |peak: f64| Stop {
+        tolerance: settings.tolerance,
+        max_cycles: settings.max_cycles,
+        peak,
+        force_scale: f_scale,
+        moment_arm,
+        divergence: 1e4,
+        sub_commit: None,
+    };
+    // equilibrium under the dead load alone
+    let (u_base, mut work) = if start::has_dead_load(model) {
+        let (r, u) = start::settle_dead_load(
+            model,
+            &loading,
+            &settings.damping,
+            &settings.masses,
+            &stop(0.0),
+        );
+        report.cycles += r.cycles as u64;
+        report.contact_updates += (r.cycles as u64 + 1) * n_inter;
+        if r.diverged || !r.converged {
+            return Err(SolverError::NoConvergence {
+                step: 0,
+                load_kn: 0.0,
+                deflection_mm: 0.0,
+                reason: format!(
+                    "no equilibrium under the dead load (unbalanced-force ratio {:.3e} after {} cycles)",
+                    r.ratio, r.cycles
+                ),
+            });
+        }
+        let stored: f64 = model.interactions.iter().map(|i| i.committed_stored).sum();
+        (u, stored)
+    } else {
+        (vec![0.0; n], 0.0)
+    };
+    let delta_base = model.deflection.value(&u_base);
+    let d1 = u1
+        .as_ref()
+        .map(|u| model.deflection.value(u))
+        .unwrap_or(0.0);
+    let increment = match settings.increment {
+        Some(d) => d,
+        None => {
+            let u1 = u1.as_deref().unwrap_or(&[]);
+            let lam = start::first_limit_multiplier(model, &u_base, u1, f_scale.max(1e-9));
+            if lam.is_finite() {
+                settings.increment_fraction * lam * d1.abs()
+            } else if settings.max_deflection.is_finite() {
+                (settings.max_deflection - delta_base).abs() / 100.0
+            } else {
+                return Err(SolverError::Model(crate::error::ModelError::Invalid(
+                    "explicit solver: nothing can leave its elastic range and there is no max_deflection: set the increment".into(),
+                )));
+            }
+        }
+    };
     if !(increment > 0.0 && increment.is_finite()) {
         return Err(SolverError::Model(crate::error::ModelError::Invalid(
             format!(
@@ -237,76 +300,117 @@ pub fn run_with_report(
         ),
         )));
     }
-    let mut report = Report {
-        increment,
-        ..Report::default()
+    report.increment = increment;
+    // the elastic response per unit deflection, for the first prediction
+    let elastic: Option<Vec<f64>> = match &u1 {
+        Some(u) if d1 != 0.0 && d1.is_finite() => Some(u.iter().map(|x| x / d1).collect()),
+        _ => None,
     };
+
     let mut dynamics = Dynamics::new(model, &loading.equations());
-    let f_scale = force_scale(model);
+    dynamics.f_ext.copy_from_slice(&model.dead_load);
+    let mut f_base = vec![0.0; n];
+    model.evaluate(&u_base, false, &mut f_base);
+    let setup = Setup {
+        loading: &loading,
+        damping: &settings.damping,
+        masses: &settings.masses,
+        restarts: settings.divergence_restarts,
+    };
+    let elastic_masses = MassScaling {
+        stiffness_floor: 1.0,
+        ..settings.masses
+    };
     let mut records: Vec<StepRecord> = Vec::new();
-    let (mut u_prev, mut u_prev2) = (vec![0.0; n], vec![0.0; n]);
-    let (mut load, mut peak, mut peak_deflection, mut work) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let (mut u_prev, mut u_prev2, mut u_start) = (u_base.clone(), u_base.clone(), u_base.clone());
+    let mut load = loading.load(&f_base);
+    let (mut peak, mut peak_deflection) = (0.0f64, delta_base);
+    let (mut delta0, mut size, mut last_size) = (delta_base, increment, increment);
+    // smallest increment: `increment / 2^max_halvings` (halving below it is a Zeno approach to a
+    // turning point of the static path, where only a dynamic jump goes on)
+    let min_size = increment * 0.5f64.powi(settings.max_halvings as i32);
+    let mut last_dynamic = false;
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
-    let n_inter = model.interactions.len() as u64;
 
     for step in 1..=settings.max_steps {
-        let delta = increment * step as f64;
-        let mut relaxed = Relaxed::default();
-        let mut extra = 1.0;
-        for attempt in 0..=settings.divergence_restarts {
-            predict(
-                &mut dynamics.u,
-                &u_prev,
-                &u_prev2,
-                elastic.as_deref(),
-                step,
-                delta,
-                settings.predictor,
-            );
-            loading.apply(delta, &mut dynamics.u);
-            let t = Instant::now();
-            dynamics.set_masses(model, &settings.masses, extra);
-            report.massless = dynamics.massless();
-            timings.assembly += t.elapsed().as_secs_f64();
-            dynamics.rest();
-            let stop = Stop {
-                tolerance: settings.tolerance,
-                max_cycles: settings.max_cycles,
-                peak,
-                force_scale: f_scale,
-                moment_arm: model.mean_radius,
-                divergence: 1e4,
+        if settings.max_deflection.is_finite() && settings.max_deflection > delta0 {
+            size = size.min(settings.max_deflection - delta0);
+        }
+        let mut dynamic = false;
+        let att = loop {
+            let how = match (settings.predictor, step) {
+                (false, _) => Prediction::Last,
+                (true, 1) => Prediction::Elastic,
+                (true, _) if last_dynamic => Prediction::Last,
+                (true, _) => Prediction::Extrapolate,
             };
-            relaxed = relax(
+            let base = Base {
+                u_prev: &u_prev,
+                u_prev2: &u_prev2,
+                elastic: elastic.as_deref(),
+                ratio: size / last_size,
+            };
+            predict(&mut u_start, &base, how, size);
+            // a dynamic jump: the history follows the dynamic path, and the masses are those of the
+            // elastic stiffnesses (cracks open and re-close during the jump)
+            let (sub_commit, this) = if dynamic {
+                (
+                    Some(settings.dynamic_damage_step),
+                    Setup {
+                        masses: &elastic_masses,
+                        ..setup
+                    },
+                )
+            } else {
+                (None, setup)
+            };
+            let stop_here = Stop {
+                sub_commit,
+                ..stop(peak)
+            };
+            let att = attempt(
                 model,
                 &mut dynamics,
-                &settings.damping,
-                Some(&loading),
-                &stop,
+                &this,
+                &u_start,
+                delta0 + size,
+                &stop_here,
             );
-            timings.laws += relaxed.laws_s;
-            timings.solve += relaxed.integrate_s;
-            report.cycles += relaxed.cycles as u64;
-            report.contact_updates += (relaxed.cycles as u64 + 1) * n_inter;
-            if !relaxed.diverged {
-                break;
+            timings.laws += att.relaxed.laws_s;
+            timings.solve += att.relaxed.integrate_s;
+            timings.assembly += att.masses_s;
+            report.cycles += att.cycles as u64;
+            report.contact_updates += (att.cycles as u64 + 1 + att.restarts as u64) * n_inter;
+            report.restarts += att.restarts;
+            report.massless = dynamics.massless();
+            if att.relaxed.diverged || dynamic {
+                break att;
             }
-            model.rollback();
-            if attempt < settings.divergence_restarts {
-                report.restarts += 1;
-                extra *= 2.0;
+            match increment::damage_limits(model, settings.max_damage_increment) {
+                None => break att,
+                Some(_) if size > min_size => {
+                    model.rollback();
+                    size = (0.5 * size).max(min_size);
+                    report.halvings += 1;
+                }
+                Some(_) => {
+                    model.rollback();
+                    dynamic = true;
+                }
             }
-        }
+        };
+        let relaxed = att.relaxed;
+        let delta = delta0 + size;
         if relaxed.diverged {
             failure = Some(SolverError::NoConvergence {
                 step,
                 load_kn: load * 1e-3,
-                deflection_mm: delta - increment,
+                deflection_mm: delta0,
                 reason: format!(
-                    "explicit relaxation diverged (unbalanced-force ratio {:.3e}) even with the masses multiplied by {extra}",
-                    relaxed.ratio
+                    "explicit relaxation diverged (unbalanced-force ratio {:.3e}) even with the masses multiplied by {}",
+                    relaxed.ratio, att.extra
                 ),
             });
             dynamics.u.copy_from_slice(&u_prev);
@@ -315,7 +419,7 @@ pub fn run_with_report(
         // commit and record
         model.commit();
         let p = relaxed.load;
-        work += audit::work_increment(load, p, &model.load, &u_prev, &dynamics.u);
+        work += audit::work_increment(load, p, &model.load, &model.dead_load, &u_prev, &dynamics.u);
         load = p;
         let new_peak = p > peak;
         if new_peak {
@@ -323,11 +427,13 @@ pub fn run_with_report(
             peak_deflection = delta;
         }
         report.capped += (!relaxed.converged) as usize;
-        let quasi = audit::quasi_static(
-            relaxed.peak_kinetic,
-            relaxed.stored,
-            settings.quasi_static_ratio,
-        );
+        report.dynamic += dynamic as usize;
+        let quasi = !dynamic
+            && audit::quasi_static(
+                relaxed.peak_kinetic,
+                relaxed.stored,
+                settings.quasi_static_ratio,
+            );
         report.not_quasi_static += (!quasi) as usize;
         let stored: f64 = model.interactions.iter().map(|i| i.committed_stored).sum();
         let dissipated: f64 = model.dissipated().iter().sum();
@@ -335,7 +441,7 @@ pub fn run_with_report(
         let deflection = model.deflection.value(&dynamics.u);
         let rec = StepRecord {
             step,
-            control: "displacement".into(),
+            control: if dynamic { "dynamic" } else { "displacement" }.into(),
             load_kn: p * 1e-3,
             deflection_mm: deflection,
             cmod_mm: model
@@ -355,19 +461,26 @@ pub fn run_with_report(
             residual: relaxed.ratio,
             snap_back: 0,
             kinetic_j: relaxed.peak_kinetic * 1e-3,
-            step_size: increment,
+            step_size: size,
+            loose: (!relaxed.converged) as u8,
         };
         if std::env::var_os("RCDEM_TRACE").is_some() {
             eprintln!(
-                "explicit increment {step}: P {:.4} kN defl {deflection:.5} cycles {} ratio {:.2e} KE {:.2e} J damaged {damaged} eerr {:.2e}",
-                rec.load_kn, relaxed.cycles, relaxed.ratio, rec.kinetic_j, rec.energy_error
+                "explicit increment {step} ({}, size {size:.3e}): P {:.4} kN defl {deflection:.5} cycles {} ratio {:.2e} KE {:.2e} J damaged {damaged} eerr {:.2e}",
+                rec.control, rec.load_kn, relaxed.cycles, relaxed.ratio, rec.kinetic_j, rec.energy_error
             );
         }
         obs.on_step(model, &dynamics.u, &rec, new_peak)?;
         records.push(rec);
         u_prev2.copy_from_slice(&u_prev);
         u_prev.copy_from_slice(&dynamics.u);
-        if deflection.abs() >= settings.max_deflection * (1.0 - 1e-12) {
+        last_dynamic = dynamic;
+        last_size = size;
+        delta0 = delta;
+        size = (2.0 * size).min(increment);
+        if settings.max_deflection.is_finite()
+            && deflection.abs() >= settings.max_deflection * (1.0 - 1e-12)
+        {
             completed = true;
             stop_reason = format!("deflection reached {:.4} mm", settings.max_deflection);
             break;
@@ -393,27 +506,4 @@ pub fn run_with_report(
         factorizations,
     };
     Ok((outcome, report))
-}
-
-/// Start state of increment `step` at deflection `delta` (the plate is set afterwards): the
-/// scaled unit-deflection elastic solution for the first increment, the linear extrapolation of
-/// the last two converged states for the others, or the last state without a predictor.
-fn predict(
-    u: &mut [f64],
-    u_prev: &[f64],
-    u_prev2: &[f64],
-    elastic: Option<&[f64]>,
-    step: usize,
-    delta: f64,
-    on: bool,
-) {
-    match (on, step, elastic) {
-        (true, 1, Some(e)) => u.iter_mut().zip(e).for_each(|(x, e)| *x = delta * e),
-        (true, s, _) if s > 1 => {
-            for ((x, a), b) in u.iter_mut().zip(u_prev).zip(u_prev2) {
-                *x = 2.0 * a - b;
-            }
-        }
-        _ => u.copy_from_slice(u_prev),
-    }
 }

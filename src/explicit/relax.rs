@@ -8,6 +8,12 @@
 //! zero after the peak (a contact-force scale only when all three are zero). An increment has converged when the ratio is at
 //! most the tolerance *and* the kinetic energy is at most the tolerance times the stored energy
 //! (a state that crosses equilibrium at speed is not at rest).
+//!
+//! Divergence: the ratio grows far beyond its start, or is not finite, or the scheme creates
+//! energy — no energy enters during a relaxation (the plate is held) except the dead load's
+//! work, so the kinetic energy can never exceed the stored energy at the start plus that work;
+//! twice that is taken as numerical instability (masses too small for the current stiffness,
+//! e.g. cracks that re-close).
 
 use super::damping::Damping;
 use super::integrate::Dynamics;
@@ -30,6 +36,10 @@ pub struct Stop {
     pub moment_arm: f64,
     /// Growth of the ratio over its start value (and over 1) taken as divergence.
     pub divergence: f64,
+    /// Dynamic mode: commit the laws whenever an interaction's damage has grown by more than
+    /// this over its committed value, so that the history follows the dynamic path (as in an
+    /// explicit dynamic analysis) and no law evaluation books a large damage increase at once.
+    pub sub_commit: Option<f64>,
 }
 
 /// How a relaxation ended.
@@ -53,6 +63,8 @@ pub struct Relaxed {
     /// Seconds in law evaluations (`Model::evaluate`) and in the integration.
     pub laws_s: f64,
     pub integrate_s: f64,
+    /// Commits within the relaxation (dynamic mode).
+    pub sub_commits: usize,
 }
 
 /// `F_ref = max(|P|, ‖f_ext‖, peak)`, or the contact-force scale when all three are zero.
@@ -70,6 +82,22 @@ pub fn ratio(force: f64, moment: f64, moment_arm: f64, f_ref: f64) -> f64 {
     force.max(moment / moment_arm) / f_ref
 }
 
+/// Whether the kinetic energy exceeds twice the energy available since the relaxation started
+/// (the stored energy then plus the dead load's work since).
+fn creates_energy(dynamics: &Dynamics, kinetic: f64, first_stored: f64) -> bool {
+    // cheap test first: the dead-load work is only summed when the kinetic energy is large
+    kinetic > 2.0 * first_stored.abs()
+        && kinetic > 2.0 * (first_stored + dynamics.external_work_since_rest()).abs()
+}
+
+/// Whether some interaction's trial damage exceeds its committed damage by more than `step`.
+pub fn damage_grew(model: &Model, step: f64) -> bool {
+    model
+        .interactions
+        .iter()
+        .any(|i| i.trial.damage - i.committed.damage > step)
+}
+
 /// Relax the current increment from the state in `dynamics` (the caller sets the prescribed
 /// displacements and the start state). The model is left evaluated at the final `u^n`, whose
 /// forces are in `dynamics.f_int`.
@@ -84,11 +112,19 @@ pub fn relax(
     let mut out = Relaxed::default();
     let mut kinetic = dynamics.kinetic();
     let mut first_ratio = f64::NAN;
+    let mut first_stored = f64::NAN;
     let (mut laws_s, mut integrate_s) = (0.0, 0.0);
+    let mut sub_commits = 0;
     for cycle in 0..=stop.max_cycles {
         let t = Instant::now();
         let unb = dynamics.forces(model);
         laws_s += t.elapsed().as_secs_f64();
+        if let Some(step) = stop.sub_commit {
+            if unb.damaging > 0 && damage_grew(model, step) {
+                model.commit();
+                sub_commits += 1;
+            }
+        }
         let load = loading.map(|l| l.load(&dynamics.f_int)).unwrap_or(0.0);
         let f_ref = reference(load, f_ext, stop);
         let r = ratio(unb.force, unb.moment, stop.moment_arm, f_ref);
@@ -103,11 +139,16 @@ pub fn relax(
             load,
             laws_s,
             integrate_s,
+            sub_commits,
         };
         if first_ratio.is_nan() {
             first_ratio = r;
+            first_stored = unb.stored;
         }
-        if !r.is_finite() || r > stop.divergence * first_ratio.max(1.0) {
+        if !r.is_finite()
+            || r > stop.divergence * first_ratio.max(1.0)
+            || creates_energy(dynamics, kinetic, first_stored)
+        {
             out.diverged = true;
             return out;
         }
