@@ -90,6 +90,11 @@ pub struct ExplicitSettings {
     pub max_halvings: usize,
     /// [0.05] See `max_halvings`.
     pub dynamic_damage_step: f64,
+    /// A relaxation whose best unbalanced-force ratio has not improved by 1 % for this many
+    /// cycles has stalled [20 000]. A stalled or capped increment is halved like one that breaks
+    /// the damage limits (the implicit solver rejects a step that does not converge), and at the
+    /// smallest size relaxed as a dynamic jump.
+    pub stall_cycles: usize,
 }
 
 impl Default for ExplicitSettings {
@@ -110,6 +115,7 @@ impl Default for ExplicitSettings {
             max_damage_increment: 0.25,
             max_halvings: 6,
             dynamic_damage_step: 0.05,
+            stall_cycles: 20_000,
         }
     }
 }
@@ -244,6 +250,7 @@ pub fn run_with_report(
         moment_arm,
         divergence: 1e4,
         sub_commit: None,
+        stall_cycles: settings.stall_cycles,
     };
     // equilibrium under the dead load alone
     let (u_base, mut work) = if start::has_dead_load(model) {
@@ -388,7 +395,11 @@ pub fn run_with_report(
             if att.relaxed.diverged || dynamic {
                 break att;
             }
-            match increment::damage_limits(model, settings.max_damage_increment) {
+            let limits = match att.relaxed.converged {
+                true => increment::damage_limits(model, settings.max_damage_increment),
+                false => Some("no convergence".to_string()),
+            };
+            match limits {
                 None => break att,
                 Some(_) if size > min_size => {
                     model.rollback();

@@ -40,6 +40,9 @@ pub struct Stop {
     /// this over its committed value, so that the history follows the dynamic path (as in an
     /// explicit dynamic analysis) and no law evaluation books a large damage increase at once.
     pub sub_commit: Option<f64>,
+    /// A relaxation whose best ratio has not improved by 1 % for this many cycles has stalled
+    /// (it creeps toward a state that does not exist, past a turning point of the static path).
+    pub stall_cycles: usize,
 }
 
 /// How a relaxation ended.
@@ -65,6 +68,8 @@ pub struct Relaxed {
     pub integrate_s: f64,
     /// Commits within the relaxation (dynamic mode).
     pub sub_commits: usize,
+    /// Stopped because the ratio stopped improving (see [`Stop::stall_cycles`]).
+    pub stalled: bool,
 }
 
 /// `F_ref = max(|P|, ‖f_ext‖, peak)`, or the contact-force scale when all three are zero.
@@ -115,6 +120,7 @@ pub fn relax(
     let mut first_stored = f64::NAN;
     let (mut laws_s, mut integrate_s) = (0.0, 0.0);
     let mut sub_commits = 0;
+    let (mut best, mut best_cycle) = (f64::INFINITY, 0usize);
     for cycle in 0..=stop.max_cycles {
         let t = Instant::now();
         let unb = dynamics.forces(model);
@@ -140,6 +146,7 @@ pub fn relax(
             laws_s,
             integrate_s,
             sub_commits,
+            stalled: false,
         };
         if first_ratio.is_nan() {
             first_ratio = r;
@@ -155,6 +162,14 @@ pub fn relax(
         if r <= stop.tolerance && kinetic <= stop.tolerance * unb.stored.abs() {
             out.converged = true;
             return out;
+        }
+        if r < 0.99 * best {
+            best = r;
+            best_cycle = cycle;
+        }
+        if cycle - best_cycle > stop.stall_cycles {
+            out.stalled = true;
+            break;
         }
         if cycle == stop.max_cycles {
             break;
