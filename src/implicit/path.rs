@@ -33,7 +33,8 @@ pub struct Settings {
     pub max_halvings: usize,
     /// Anderson memory (0 = plain secant iteration).
     pub anderson: usize,
-    /// Lock damage at its running maximum within a step (SPEC §5).
+    /// Lock damage at its running maximum within a step (SPEC §5) from the first attempt; when
+    /// off (the default), a step that does not converge is retried with the lock.
     pub lock_damage: bool,
     /// Refactor the secant matrix every this many iterations within a step.
     pub refactor_every: usize,
@@ -176,6 +177,8 @@ struct State<'a> {
     trace_iterations: bool,
     /// Reject steps that close the crack mouth (auto control with CMOD as the base).
     monotone_cmod: bool,
+    /// Size of the assembly (largest extent of the body centres), mm.
+    size: f64,
 }
 
 impl<'a> State<'a> {
@@ -217,7 +220,7 @@ impl<'a> State<'a> {
     }
 
     /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`.
-    fn try_step(&mut self, step: usize, con: &Constraint, dtau: f64, u0: &[f64], lam0: f64) -> Result<Converged, StepFailure> {
+    fn try_step(&mut self, step: usize, con: &Constraint, dtau: f64, u0: &[f64], lam0: f64, lock: bool) -> Result<Converged, StepFailure> {
         let n = self.n;
         if self.factored_at != Some(step) {
             self.evaluate(u0, false);
@@ -247,7 +250,7 @@ impl<'a> State<'a> {
         let mut f = vec![0.0; n + 1];
         for it in 0..=self.s.max_iterations {
             let u = std::mem::take(&mut self.u);
-            let ev = self.evaluate(&u, self.s.lock_damage);
+            let ev = self.evaluate(&u, lock);
             self.u = u;
             for e in 0..n {
                 self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
@@ -335,7 +338,7 @@ impl<'a> State<'a> {
             self.u.copy_from_slice(&best_u);
             self.lam = best_lam;
             let u = std::mem::take(&mut self.u);
-            self.evaluate(&u, self.s.lock_damage);
+            self.evaluate(&u, lock);
             self.u = u;
             return Ok(Converged { iterations: best_it, residual: best_res, loose: true });
         }
@@ -343,6 +346,27 @@ impl<'a> State<'a> {
             "no convergence within {} iterations (best residual {best_res:.3e} F_ref, last {:.3e}, constraint residual {:.3e}, {} damaging / {} slipping contacts)",
             self.s.max_iterations.min(best_it + STAGNATION_ITERATIONS), last_res, last_g, last_active.0, last_active.1
         )))
+    }
+
+    /// A step converged with the damage lock is accepted only if the state is an equilibrium of
+    /// the unlocked laws too (the lock may not leave damage that the final displacements do not
+    /// produce): re-evaluated without the lock, the residual must stay within the loose bound.
+    fn unlocked_equilibrium(&mut self, c: Converged) -> Result<Converged, StepFailure> {
+        let u = std::mem::take(&mut self.u);
+        self.evaluate(&u, false);
+        self.u = u;
+        for e in 0..self.n {
+            self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
+        }
+        let (rt, rr) = self.residual_norms();
+        let res = rt.max(rr / self.model.mean_radius) / self.f_ref();
+        if res <= LOOSE_FACTOR * self.s.tolerance {
+            Ok(Converged { residual: res, loose: c.loose || res > self.s.tolerance, ..c })
+        } else {
+            Err(StepFailure::NoConvergence(format!(
+                "the damage-locked solution is not an equilibrium of the unlocked laws (residual {res:.3e} F_ref)"
+            )))
+        }
     }
 
     /// Equilibrium under the dead load alone (λ = 0), committed as the starting state.
@@ -391,11 +415,18 @@ impl<'a> State<'a> {
         let w = audit.work + step_work(self.model, &self.u, u0, lam0, self.lam);
         let stored: f64 = self.model.interactions.iter().map(|i| i.response.stored).sum();
         let dissipated: f64 = self.model.interactions.iter().map(|i| i.trial.dissipated()).sum();
-        let step_error = (w - stored - dissipated) - audit.error;
-        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs() {
+        let total_error = w - stored - dissipated;
+        let step_error = total_error - audit.error;
+        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs() || total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs() {
             return Err(StepFailure::Limits(format!(
                 "energy balance of the step off by {:.2e} of the external work",
                 step_error / w
+            )));
+        }
+        let umax = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if umax > MAX_DISPLACEMENT_FRACTION * self.size {
+            return Err(StepFailure::Limits(format!(
+                "a displacement of {umax:.3e} mm: a mechanism, not a small-displacement state"
             )));
         }
         let mut new_damaged = 0;
@@ -429,6 +460,13 @@ const STAGNATION_ITERATIONS: usize = 40;
 
 /// A step is rejected when its energy balance error exceeds this fraction of the work so far.
 const STEP_ENERGY_TOLERANCE: f64 = 1e-4;
+
+/// A step is rejected when the run's energy balance error would exceed this fraction of the work.
+const TOTAL_ENERGY_TOLERANCE: f64 = 5e-4;
+
+/// Displacements beyond this fraction of the specimen size violate the small-displacement
+/// kinematics (SPEC §1) and mean a mechanism: such a step is rejected.
+const MAX_DISPLACEMENT_FRACTION: f64 = 0.05;
 
 /// Energy audit carried between steps (N·mm).
 #[derive(Debug, Clone, Copy, Default)]
@@ -480,6 +518,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
     model.check_support()?;
     let n = model.n_eq();
     let system = System::new(model, settings.par)?;
+    let size = extent(&model.bodies);
     let mut st = State {
         model,
         system,
@@ -498,6 +537,7 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         timings: Timings::default(),
         trace_iterations: std::env::var("RCDEM_TRACE").map(|v| v == "2").unwrap_or(false),
         monotone_cmod: false,
+        size,
     };
     // force scale: a thousandth of the mean contact strength
     let strengths: Vec<f64> = st
@@ -642,7 +682,14 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                     },
                     ControlKind::Dissipation => Constraint::Dissipation,
                 };
-                let attempt = match st.try_step(step, &con, size, &u0, lam0) {
+                let mut attempt = st.try_step(step, &con, size, &u0, lam0, settings.lock_damage);
+                if matches!(attempt, Err(StepFailure::NoConvergence(_))) && !settings.lock_damage {
+                    // competing softening contacts can make the secant iteration cycle: retry
+                    // with damage locked at its running maximum over the iterations (SPEC §5)
+                    st.model.rollback();
+                    attempt = st.try_step(step, &con, size, &u0, lam0, true).and_then(|c| st.unlocked_equilibrium(c));
+                }
+                let attempt = match attempt {
                     Ok(c) if level < settings.max_halvings && !first => st.check_limits(&audit, &u0, lam0).map(|_| c),
                     other => other,
                 };
@@ -826,6 +873,18 @@ fn step_work(model: &Model, u: &[f64], u0: &[f64], lam0: f64, lam: f64) -> f64 {
         w += (0.5 * (lam0 + lam) * model.load[e] + model.dead_load[e]) * du;
     }
     w
+}
+
+/// Largest extent of the body centres (mm), at least 1.
+fn extent(bodies: &[crate::model::Body]) -> f64 {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for b in bodies {
+        for k in 0..2 {
+            lo[k] = lo[k].min(b.x[k] - b.size);
+            hi[k] = hi[k].max(b.x[k] + b.size);
+        }
+    }
+    (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0)
 }
 
 fn positive(v: f64, fallback: f64) -> f64 {
