@@ -101,5 +101,87 @@ fn cpu_rate(_: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, cycle, cpu_rate);
+/// Measurement only (not used by the solver): what a parallel `Model::evaluate` could gain. The
+/// interactions are split into `threads` fixed parts, each evaluated by its own persistent
+/// worker (the same `Interaction::evaluate`, gather and scatter as `Model::evaluate`) into its
+/// own force vector, synchronised by a barrier every cycle; the parts are summed afterwards.
+/// Returns the wall-clock contact-update rate over `cycles` cycles at a fixed `u`.
+fn split_rate_with(model: &mut Model, u: &[f64], threads: usize, cycles: usize) -> f64 {
+    use rcdem::model::FIXED;
+    use std::sync::{Barrier, Mutex};
+    let n = model.n_eq();
+    let contacts = model.interactions.len() as f64;
+    let Model {
+        interactions,
+        dofs,
+        prescribed,
+        ..
+    } = model;
+    let (dofs, prescribed) = (&*dofs, &*prescribed);
+    let chunk = interactions.len().div_ceil(threads);
+    let bufs: Vec<Mutex<Vec<f64>>> = (0..threads).map(|_| Mutex::new(vec![0.0; n])).collect();
+    let barrier = Barrier::new(threads + 1);
+    let mut f_int = vec![0.0; n];
+    let w0 = std::time::Instant::now();
+    std::thread::scope(|s| {
+        for (part, buf) in interactions.chunks_mut(chunk).zip(&bufs) {
+            let barrier = &barrier;
+            s.spawn(move || {
+                for _ in 0..cycles {
+                    barrier.wait();
+                    let mut buf = buf.lock().unwrap_or_else(|e| e.into_inner());
+                    buf.fill(0.0);
+                    for i in part.iter_mut() {
+                        let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
+                        let (pa, pb) = (prescribed[i.a], prescribed[i.b]);
+                        let mut d = [0.0; 6];
+                        for k in 0..3 {
+                            d[k] = if ea[k] == FIXED { pa[k] } else { u[ea[k]] };
+                            d[k + 3] = if eb[k] == FIXED { pb[k] } else { u[eb[k]] };
+                        }
+                        i.evaluate(&d, false);
+                        let f = i.forces();
+                        for k in 0..3 {
+                            if ea[k] != FIXED {
+                                buf[ea[k]] += f[k];
+                            }
+                            if eb[k] != FIXED {
+                                buf[eb[k]] += f[k + 3];
+                            }
+                        }
+                    }
+                    drop(buf);
+                    barrier.wait();
+                }
+            });
+        }
+        for _ in 0..cycles {
+            barrier.wait();
+            barrier.wait();
+            f_int.fill(0.0);
+            for b in &bufs {
+                let b = b.lock().unwrap_or_else(|e| e.into_inner());
+                for (f, x) in f_int.iter_mut().zip(b.iter()) {
+                    *f += x;
+                }
+            }
+            black_box(f_int[0]);
+        }
+    });
+    contacts * cycles as f64 / w0.elapsed().as_secs_f64()
+}
+
+/// Wall-clock rate of the law evaluations split over 1 and 2 persistent workers.
+fn split_rate(_: &mut Criterion) {
+    let (mut model, d) = setup();
+    for threads in [1usize, 2] {
+        let rate = split_rate_with(&mut model, &d.u, threads, 3000);
+        println!(
+            "laws split over {threads} persistent worker(s): {:.1} M contact updates/s wall-clock",
+            rate * 1e-6
+        );
+    }
+}
+
+criterion_group!(benches, cycle, cpu_rate, split_rate);
 criterion_main!(benches);

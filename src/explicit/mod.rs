@@ -10,16 +10,42 @@
 //! converged history — the implicit solver's code, not a copy — so a converged increment solves
 //! the same equations as an implicit load-point step. Then the laws are committed and the step is
 //! recorded with the implicit solver's columns ([`audit`]); `iterations` are the cycles of the
-//! increment and `kinetic_j` its largest kinetic energy.
+//! increment, `kinetic_j` its largest kinetic energy, `loose` = 1 when it reached the cycle cap.
+//!
+//! Increments are halved when they break the implicit solver's step limits (a damage growing by
+//! more than 0.25, a contact going from intact to broken) or do not converge; one that still does
+//! at 1/64 of the increment is a turning point of the static path that displacement loading
+//! cannot follow: it is relaxed as a *dynamic jump* (`control = dynamic`), the history following
+//! the dynamic path, and the energy it releases shows as a positive `energy_error`.
 //!
 //! - [`masses`]: density scaling (Eqs. 4–5, 8, 14–15, 17–18).
 //! - [`damping`]: Cundall local damping, Underwood adaptive damping.
 //! - [`integrate`]: the state and one centred-difference cycle.
 //! - [`relax`]: relax one increment to the tolerance.
 //! - [`increment`]: one increment: prediction, relaxation with restarts, damage limits.
-//! - [`loading`]: prescribed plate displacement, load read-out, first-limit estimate.
+//! - [`loading`]: prescribed plate displacement, load read-out.
 //! - [`start`]: dead-load equilibrium, unit-load response, increment size.
 //! - [`audit`]: energy audit and status counts.
+//!
+//! # Findings (tests `tests/explicit_*.rs`, bench `benches/explicit.rs`)
+//!
+//! - **Rotation.** With Eq. 8 verbatim (`f_rot = 1`) the largest eigenvalue of `M⁻¹K` of a free
+//!   8 × 8 disc patch is 4.11 (regular) / 4.12 (jittered), above the limit 4 of Δt = 1; an
+//!   undamped patch started in pure co-rotation grows without bound. With 1.2 it is 3.46 and the
+//!   same start stays bounded undamped and dies out damped.
+//! - **Cundall damping.** In its textbook form (direction of motion from `v^{n−½}`) it pushes
+//!   instead of braking when the motion reverses within a cycle: at Eq. 8 masses it diverges for
+//!   α = 0.3 and 0.8 and needs the masses scaled by about `1 + α` (1.8 at α = 0.8). Taking the
+//!   direction from the undamped trial velocity `v^{n−½} + F/m` ([`DampingSign::Trial`], the
+//!   default) is stable at Eq. 8 masses for every α (scalar oscillator at α = 0.8: stable up to
+//!   `k/m ≈ 8`, twice the undamped limit).
+//! - **Underwood damping** needs 3–4× fewer cycles on elastic problems, but is not robust: it
+//!   creeps near a peak (the Rayleigh quotient does not see the softening mode) and, being
+//!   viscous, has no margin beyond `λ = 4` (it created energy in a dynamic jump with masses from
+//!   damaged secants, caught by the energy check and the restart with doubled masses).
+//! - **Speed** (10 561 bonds, Table 1 law, one core): ≈ 20 M contact updates per second, 95 % of
+//!   it in `Model::evaluate`; two persistent worker threads gained only 10 % on this shared
+//!   2-core machine, so the loop stays serial.
 
 pub mod audit;
 pub mod damping;
@@ -45,53 +71,54 @@ use increment::{attempt, predict, Base, Prediction, Setup};
 use relax::Stop;
 use std::time::Instant;
 
-/// Settings of the explicit solver. Defaults in brackets.
+/// Settings of the explicit solver, each with its default.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExplicitSettings {
-    /// Damping of the relaxation [Cundall local damping, α = 0.8, sign of the trial velocity].
+    /// Damping of the relaxation (default Cundall local damping, α = 0.8, sign of the trial velocity).
     pub damping: Damping,
-    /// Density scaling [Eq. 8, rotational factor 1.2, secants floored at 0.1 of elastic].
+    /// Density scaling (default Eq. 8, rotational factor 1.2, secants floored at 0.1 of elastic).
     pub masses: MassScaling,
-    /// Unbalanced-force ratio that ends an increment [1e-4].
+    /// Unbalanced-force ratio that ends an increment (default 1e-4).
     pub tolerance: f64,
-    /// Cycle cap per increment [200 000]; an increment that reaches it is committed, counted
-    /// and recorded with its ratio in `residual`.
+    /// Cycle cap per relaxation (default 200 000). An increment that reaches it is halved (see
+    /// `stall_cycles`); a dynamic jump that reaches it is committed, counted, and recorded with
+    /// `loose = 1` and its ratio in `residual`.
     pub max_cycles: usize,
-    /// Deflection increment (mm) [None: `increment_fraction` × the deflection at which the
-    /// first interaction reaches its elastic limit in a linear solve].
+    /// Deflection increment (mm) (default None: `increment_fraction` × the deflection at which the
+    /// first interaction reaches its elastic limit in a linear solve).
     pub increment: Option<f64>,
-    /// [0.1] See `increment`.
+    /// (default 0.1) See `increment`.
     pub increment_fraction: f64,
-    /// Stop at this deflection (mm) [∞].
+    /// Stop at this deflection (mm) (default ∞).
     pub max_deflection: f64,
-    /// Stop when the load falls below this fraction of the peak after it [0.05].
+    /// Stop when the load falls below this fraction of the peak after it (default 0.05).
     pub min_load_fraction: f64,
-    /// Increment cap [2000].
+    /// Increment cap (default 2000).
     pub max_steps: usize,
-    /// Start each increment from a prediction [true]: the linear solution for the first, the
+    /// Start each increment from a prediction (default true): the linear solution for the first, the
     /// extrapolation of the last increment for the others. Off, an increment starts from the
     /// last converged state with only the plate moved.
     pub predictor: bool,
     /// An increment is not quasi-static when its largest kinetic energy exceeds this fraction of
-    /// the energy stored at its end [0.05].
+    /// the energy stored at its end (default 0.05).
     pub quasi_static_ratio: f64,
-    /// A diverging increment is restarted with all masses doubled, at most this often [4].
+    /// A diverging increment is restarted with all masses doubled, at most this often (default 4).
     pub divergence_restarts: usize,
     /// An increment in which a damage grows by more than this, or a contact goes from intact to
-    /// broken, is halved (the implicit solver's step limits) [0.25]. The next increment doubles
+    /// broken, is halved (the implicit solver's step limits) (default 0.25). The next increment doubles
     /// again, up to `increment`.
     pub max_damage_increment: f64,
     /// An increment that still breaks the limits at `increment / 2^max_halvings` is accepted as
-    /// a dynamic jump [6]. A jump is relaxed again with the laws committed whenever a damage has grown by
+    /// a dynamic jump (default 6). A jump is relaxed again with the laws committed whenever a damage has grown by
     /// `dynamic_damage_step` (the history follows the dynamic path): a law booking a large damage
     /// increase in one evaluation overestimates its damage work (by 8× for a contact that breaks
     /// while sliding, measured on a lattice beam). Its masses come from the elastic stiffnesses
     /// (cracks open and re-close during a jump). Its record has `control = dynamic`.
     pub max_halvings: usize,
-    /// [0.05] See `max_halvings`.
+    /// (default 0.05) See `max_halvings`.
     pub dynamic_damage_step: f64,
     /// A relaxation whose best unbalanced-force ratio has not improved by 1 % for this many
-    /// cycles has stalled [20 000]. A stalled or capped increment is halved like one that breaks
+    /// cycles has stalled (default 20 000). A stalled or capped increment is halved like one that breaks
     /// the damage limits (the implicit solver rejects a step that does not converge), and at the
     /// smallest size relaxed as a dynamic jump.
     pub stall_cycles: usize,
