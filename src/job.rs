@@ -33,13 +33,16 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> JobError + '_ {
     move |source| JobError::Io { path: path.to_path_buf(), source }
 }
 
+/// Progress callback: the accepted step and the peak load so far (kN).
+pub type Progress<'a> = &'a mut dyn FnMut(&StepRecord, f64);
+
 /// How to run.
 pub struct RunOptions<'a> {
     pub out_dir: PathBuf,
     pub solver: SolverKind,
     pub threads: usize,
     /// Called after every accepted step (progress display).
-    pub progress: Option<&'a mut dyn FnMut(&StepRecord, f64)>,
+    pub progress: Option<Progress<'a>>,
 }
 
 /// What a finished run reports.
@@ -81,7 +84,7 @@ struct Files<'a, 'b> {
     /// The last peak written to the ParaView series.
     vtk_peak: f64,
     peak: f64,
-    progress: &'b mut Option<&'a mut dyn FnMut(&StepRecord, f64)>,
+    progress: &'b mut Option<Progress<'a>>,
 }
 
 impl Observer for Files<'_, '_> {
@@ -93,7 +96,7 @@ impl Observer for Files<'_, '_> {
             self.peak = r.load_kn;
         }
         // ParaView: every `vtk_every` steps and at each new peak 2 % above the last one written
-        let periodic = self.vtk_every > 0 && r.step % self.vtk_every == 0;
+        let periodic = self.vtk_every > 0 && r.step.is_multiple_of(self.vtk_every);
         let at_peak = new_peak && r.load_kn > 1.02 * self.vtk_peak;
         if periodic || at_peak {
             if at_peak {
@@ -139,9 +142,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
             implicit::run(&mut model, &settings, &mut files)?
         }
         SolverKind::Explicit => {
-            return Err(JobError::Solver(SolverError::Output(
-                "the explicit solver is not available in this build".into(),
-            )))
+            let settings = crate::explicit::ExplicitSettings::from_scenario(s, &model);
+            crate::explicit::run(&mut model, &settings, &mut files)?
         }
     };
     let mut summary = Summary {

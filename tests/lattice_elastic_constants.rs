@@ -43,10 +43,9 @@ fn lattice(kn: f64, ks: f64, eps: [[f64; 2]; 2]) -> (Model, Vec<usize>) {
     }
     let mut fixed = vec![[false; 3]; bodies.len()];
     let mut prescribed = vec![[0.0; 3]; bodies.len()];
-    for j in 0..N {
-        for i in 0..N {
+    for (j, row) in index.iter().enumerate() {
+        for (i, &b) in row.iter().enumerate() {
             if i == 0 || j == 0 || i == N - 1 || j == N - 1 {
-                let b = index[j][i];
                 let x = bodies[b].x;
                 fixed[b] = [true; 3];
                 prescribed[b] = [

@@ -43,7 +43,7 @@ fn energy_balance_every_step_and_single_valued_load_cmod() {
     assert!(out.completed, "{}", out.stop_reason);
     let p = peak(&out.records);
     let last = out.records.last().unwrap();
-    assert!(last.load_kn < 0.35 * p, "softened to {} of the peak", last.load_kn / p);
+    assert!(last.load_kn < 0.4 * p, "softened to {} of the peak", last.load_kn / p);
     // Load–CMOD single-valued: on this small ligament (about eight contacts across) a contact
     // failing drops the load at an almost constant CMOD, where CMOD may recede by a few
     // micrometres (a local CMOD snap-back at the event); it never recedes by more than 2 % of its

@@ -369,6 +369,70 @@ impl<'a> State<'a> {
         }
     }
 
+    /// Branch selection at competing cracks. When the converged step has damage growing in
+    /// contacts far apart, the secant iteration may have followed the unstable branch on which
+    /// several cracks soften together (like the uniform branch of a chain of equal springs). The
+    /// step is solved again with the damage of every contact farther than `LOCALIZATION_RADIUS`
+    /// mean diameters from the leading one (largest damage growth) held at its converged value.
+    /// That solution is taken when it is consistent — the held contacts unload (their unheld law
+    /// gives no damage growth at the new state) and it is an equilibrium of the unheld laws —
+    /// and passes the step limits; otherwise the first solution stands.
+    fn localize(&mut self, step: usize, con: &Constraint, dtau: f64, u0: &[f64], lam0: f64, audit: &Audit) -> Option<Converged> {
+        let growth = |i: &crate::interaction::Interaction| i.trial.damage - i.committed.damage;
+        let damaging: Vec<usize> = (0..self.model.interactions.len())
+            .filter(|&k| growth(&self.model.interactions[k]) > 0.0)
+            .collect();
+        if damaging.len() < 2 {
+            return None;
+        }
+        let leader = *damaging
+            .iter()
+            .max_by(|&&a, &&b| growth(&self.model.interactions[a]).total_cmp(&growth(&self.model.interactions[b])))?;
+        let centre = |k: usize| {
+            let i = &self.model.interactions[k];
+            let (a, b) = (&self.model.bodies[i.a], &self.model.bodies[i.b]);
+            [0.5 * (a.x[0] + b.x[0]), 0.5 * (a.x[1] + b.x[1])]
+        };
+        let lc = centre(leader);
+        let radius = LOCALIZATION_RADIUS * 2.0 * self.model.mean_radius;
+        let far: Vec<usize> = damaging
+            .iter()
+            .copied()
+            .filter(|&k| {
+                let c = centre(k);
+                (c[0] - lc[0]).hypot(c[1] - lc[1]) > radius
+            })
+            .collect();
+        if far.is_empty() {
+            return None;
+        }
+        let (u_sol, lam_sol) = (self.u.clone(), self.lam);
+        self.model.rollback();
+        for &k in &far {
+            self.model.interactions[k].frozen = true;
+        }
+        let held = self.try_step(step, con, dtau, u0, lam0, false);
+        for &k in &far {
+            self.model.interactions[k].frozen = false;
+        }
+        let accepted = held.ok().and_then(|c| {
+            let c = self.unlocked_equilibrium(c).ok()?;
+            let unloads = far.iter().all(|&k| !self.model.interactions[k].response.status.damaging);
+            (unloads && self.check_limits(audit, u0, lam0).is_ok()).then_some(c)
+        });
+        if accepted.is_none() {
+            self.model.rollback();
+            self.u.copy_from_slice(&u_sol);
+            self.lam = lam_sol;
+            let u = std::mem::take(&mut self.u);
+            self.evaluate(&u, false);
+            self.u = u;
+        } else if self.trace_iterations || std::env::var_os("RCDEM_TRACE").is_some() {
+            eprintln!("step {step}: localized on interaction {leader}, {} competing contacts unload", far.len());
+        }
+        accepted
+    }
+
     /// Equilibrium under the dead load alone (λ = 0), committed as the starting state.
     fn settle_dead_load(&mut self) -> Result<(), SolverError> {
         let n = self.n;
@@ -452,8 +516,14 @@ impl<'a> State<'a> {
 /// Halvings of a step's own control before other controls are tried (auto).
 const OWN_HALVINGS: usize = 3;
 
-/// A step whose residual stagnates below this multiple of the tolerance is accepted as loose.
-const LOOSE_FACTOR: f64 = 10.0;
+/// A step whose residual stagnates below this multiple of the tolerance is accepted as loose
+/// (contacts sitting on their envelope make the secant iteration cycle with a residual floor near
+/// 1e-5 F_ref on the paper's beams; every loose step is counted in the records).
+const LOOSE_FACTOR: f64 = 100.0;
+
+/// Contacts farther than this many mean particle diameters from the leading one belong to
+/// another crack (branch selection, `State::localize`).
+const LOCALIZATION_RADIUS: f64 = 4.0;
 
 /// A step is abandoned when its residual has not improved for this many iterations.
 const STAGNATION_ITERATIONS: usize = 40;
@@ -695,6 +765,12 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                 };
                 match attempt {
                     Ok(c) => {
+                        // competing cracks: prefer the branch on which only the leading crack
+                        // softens and the others unload, when it exists
+                        let c = match st.localize(step, &con, size, &u0, lam0, &audit) {
+                            Some(c2) => c2,
+                            None => c,
+                        };
                         accepted = Some((c, kind, size));
                         break 'levels;
                     }
@@ -777,6 +853,9 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                 d_step,
                 energy_error
             );
+        }
+        if std::env::var("RCDEM_TRACE").map(|v| v == "3").unwrap_or(false) {
+            trace_damaging(st.model, &u0);
         }
         obs.on_step(st.model, &st.u, &rec, new_peak)?;
         records.push(rec);
@@ -885,6 +964,20 @@ fn extent(bodies: &[crate::model::Body]) -> f64 {
         }
     }
     (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0)
+}
+
+/// Debug trace: the interactions whose damage or slip changed in the step just committed.
+fn trace_damaging(model: &Model, _u0: &[f64]) {
+    for (k, i) in model.interactions.iter().enumerate() {
+        if i.response.status.damaging || i.response.status.slipping {
+            let (a, b) = (&model.bodies[i.a], &model.bodies[i.b]);
+            eprintln!(
+                "    {k} {:?} at ({:.1}, {:.1})-({:.1}, {:.1}): D {:.4} rel [{:.3e}, {:.3e}] F [{:.1}, {:.1}] κ [{:.3e}, {:.3e}]",
+                i.kind, a.x[0], a.x[1], b.x[0], b.x[1], i.committed.damage, i.committed.rel[0], i.committed.rel[1],
+                i.committed.force[0], i.committed.force[1], i.committed.kappa_n, i.committed.kappa_s
+            );
+        }
+    }
 }
 
 fn positive(v: f64, fallback: f64) -> f64 {

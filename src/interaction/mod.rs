@@ -97,6 +97,8 @@ pub struct Interaction {
     pub response: Response,
     /// Stored energy of the committed state (N·mm).
     pub committed_stored: f64,
+    /// Damage held at its converged value in this step (branch selection); reset on commit.
+    pub frozen: bool,
 }
 
 impl Interaction {
@@ -114,6 +116,7 @@ impl Interaction {
             damage_lock: 0.0,
             response,
             committed_stored: 0.0,
+            frozen: false,
         }
     }
 
@@ -122,7 +125,7 @@ impl Interaction {
     pub fn evaluate(&mut self, d: &[f64; 6], lock: bool) -> &Response {
         let rel = self.kin.relative(d);
         let d_min = if lock { self.damage_lock } else { 0.0 };
-        let (r, t) = self.law.respond_locked(&self.committed, rel, d_min);
+        let (r, t) = self.law.respond_with(&self.committed, rel, d_min, self.frozen);
         if lock {
             self.damage_lock = self.damage_lock.max(t.damage);
         }
@@ -135,12 +138,14 @@ impl Interaction {
     pub fn commit(&mut self) {
         self.committed = self.trial;
         self.committed_stored = self.response.stored;
+        self.frozen = false;
         self.damage_lock = self.committed.damage;
     }
 
     /// Discard the trial state (failed step).
     pub fn rollback(&mut self) {
         self.trial = self.committed;
+        self.frozen = false;
         self.damage_lock = self.committed.damage;
     }
 
@@ -152,7 +157,7 @@ impl Interaction {
     /// on a loading envelope but gives a spurious dissipation where a crack closes (the secant
     /// changes at the closure kink), which dissipation control then "follows" into compression.
     pub fn step_dissipation(&self, rel: crate::law::Rel) -> f64 {
-        let (_, t) = self.law.respond_locked(&self.committed, rel, self.damage_lock);
+        let (_, t) = self.law.respond_with(&self.committed, rel, self.damage_lock, self.frozen);
         t.dissipated() - self.committed.dissipated()
     }
 

@@ -96,8 +96,14 @@ impl Law {
     /// As [`Law::respond`] with the damage held at least at `d_min` (the step's damage lock,
     /// SPEC §5); the damage growth from `h` to the result is booked as dissipation.
     pub fn respond_locked(&self, h: &History, rel: Rel, d_min: f64) -> (Response, History) {
+        self.respond_with(h, rel, d_min, false)
+    }
+
+    /// As [`Law::respond_locked`]; with `frozen` the damage may not grow at all (the contact is
+    /// held on its secant: used to select the localized branch, see `implicit::path`).
+    pub fn respond_with(&self, h: &History, rel: Rel, d_min: f64, frozen: bool) -> (Response, History) {
         match self {
-            Law::MohrCoulomb(l) => l.respond_locked(h, rel, d_min),
+            Law::MohrCoulomb(l) => l.respond_full(h, rel, d_min, frozen),
             Law::ElastoPlastic(l) => l.respond(h, rel),
             Law::Elastic(l) => l.respond(h, rel),
         }

@@ -72,16 +72,22 @@ impl MohrCoulomb {
 
     /// As [`MohrCoulomb::respond`] with the damage held at least at `d_min`.
     pub fn respond_locked(&self, h: &History, rel: Rel, d_min: f64) -> (Response, History) {
+        self.respond_full(h, rel, d_min, false)
+    }
+
+    /// The full law: damage at least `d_min`; with `frozen` the envelopes do not advance (κ and D
+    /// stay at their converged values; friction still slides).
+    pub fn respond_full(&self, h: &History, rel: Rel, d_min: f64, frozen: bool) -> (Response, History) {
         let (dn, ds) = (rel[0], rel[1]);
         let (kn, ks, mu) = (self.kn, self.ks, self.mu);
         // 1. compression carried
         let n_comp = kn * (-dn).max(0.0);
         // 2. tension damage
-        let kappa_n = h.kappa_n.max(dn);
+        let kappa_n = if frozen { h.kappa_n } else { h.kappa_n.max(dn) };
         let d1 = self.tension.damage(kn, kappa_n);
         // 3. shear damage with Mohr–Coulomb onset
         let e_s = (ds.abs() - mu * n_comp / ks).max(0.0);
-        let kappa_s = h.kappa_s.max(e_s);
+        let kappa_s = if frozen { h.kappa_s } else { h.kappa_s.max(e_s) };
         let d2 = self.shear.damage(ks, kappa_s);
         // 4. one damage, never decreasing
         let d = h.damage.max(d1).max(d2).max(d_min);

@@ -36,7 +36,7 @@ pub struct StepRecord {
     pub kinetic_j: f64,
     /// Size of the step in its control quantity.
     pub step_size: f64,
-    /// 1 when the step was accepted with a residual that stagnated within 10× the tolerance.
+    /// 1 when the step was accepted with a residual that stagnated within 100× the tolerance.
     pub loose: u8,
 }
 
@@ -80,7 +80,7 @@ pub struct Summary {
     pub dissipated_j: f64,
     pub max_abs_energy_error: f64,
     pub snap_back_steps: usize,
-    /// Steps accepted with a stagnated residual within 10× the tolerance.
+    /// Steps accepted with a stagnated residual within 100× the tolerance.
     pub loose_steps: usize,
     pub completed: bool,
     pub stop_reason: String,
