@@ -10,15 +10,17 @@
 //!
 //! Units inside: mm, N, MPa (N/mm²), N·mm; fracture energies per contact in N·mm.
 
+pub mod bench;
 pub mod error;
-pub mod scenario;
-pub mod packing;
-pub mod law;
-pub mod interaction;
-pub mod model;
-pub mod system;
-pub mod implicit;
 pub mod explicit;
-pub mod record;
-pub mod output;
+pub mod implicit;
+pub mod interaction;
 pub mod job;
+pub mod law;
+pub mod model;
+pub mod output;
+pub mod packing;
+pub mod record;
+pub mod scenario;
+pub mod system;
+pub mod validate;

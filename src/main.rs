@@ -11,7 +11,11 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "rcdem", version, about = "2D discrete particle model of plain and reinforced concrete fracture")]
+#[command(
+    name = "rcdem",
+    version,
+    about = "2D discrete particle model of plain and reinforced concrete fracture"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -49,6 +53,26 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Run both solvers on the same assembly: wall time, steps, factorizations, peak, initial
+    /// stiffness and their ratios (bench.json, curve_overlay.svg).
+    Bench {
+        #[arg(default_value = "scenarios/bosco_1990/ae8.toml")]
+        scenario: PathBuf,
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Run the validation cases (each with two seeds) and write validation/report.md.
+    Validate {
+        /// A subset that runs in a few minutes.
+        #[arg(long)]
+        quick: bool,
+        /// Folder of the runs (default validation/runs).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Reuse runs already in the output folder.
+        #[arg(long)]
+        reuse: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -80,7 +104,8 @@ fn dispatch(cli: Cli) -> Result<()> {
             let s = load(&scenario, None)?;
             println!("{}: valid", scenario.display());
             println!("{}", s.describe());
-            let (_, p, m) = job::prepare(&s).with_context(|| format!("building {}", scenario.display()))?;
+            let (_, p, m) =
+                job::prepare(&s).with_context(|| format!("building {}", scenario.display()))?;
             println!(
                 "builds: {} particles, {} contacts, {} bar segments, {} bar–particle interfaces, {} plate ties, {} free DOFs",
                 p.particles.len(),
@@ -92,16 +117,30 @@ fn dispatch(cli: Cli) -> Result<()> {
             );
             Ok(())
         }
-        Command::Generate { scenario, out, seed } => {
+        Command::Generate {
+            scenario,
+            out,
+            seed,
+        } => {
             let s = load(&scenario, seed)?;
             let dir = default_out(&s, out);
             let (spec, p, _) = job::prepare(&s)?;
             let summary = job::write_packing_files(&dir, &spec, &p)?;
             println!("{summary}");
-            println!("wrote {}/packing.csv, packing.json, packing.svg", dir.display());
+            println!(
+                "wrote {}/packing.csv, packing.json, packing.svg",
+                dir.display()
+            );
             Ok(())
         }
-        Command::Run { scenario, out, solver, seed, threads, quiet } => {
+        Command::Run {
+            scenario,
+            out,
+            solver,
+            seed,
+            threads,
+            quiet,
+        } => {
             let s = load(&scenario, seed)?;
             let dir = default_out(&s, out);
             let solver = match solver {
@@ -120,10 +159,21 @@ fn dispatch(cli: Cli) -> Result<()> {
                     r.load_kn, peak, r.deflection_mm, r.damaged_contacts, r.control
                 ));
             };
-            let opts = RunOptions { out_dir: dir.clone(), solver, threads, progress: Some(&mut show) };
+            let opts = RunOptions {
+                out_dir: dir.clone(),
+                solver,
+                threads,
+                progress: Some(&mut show),
+            };
             let result = job::run(&s, opts);
             bar.finish_and_clear();
-            let report = result.with_context(|| format!("run of {} (results so far in {})", scenario.display(), dir.display()))?;
+            let report = result.with_context(|| {
+                format!(
+                    "run of {} (results so far in {})",
+                    scenario.display(),
+                    dir.display()
+                )
+            })?;
             let sm = &report.summary;
             println!(
                 "{}: peak {:.3} kN at {:.4} mm, initial stiffness {:.2} kN/mm, {} steps, {} iterations, {} factorizations, dissipated {:.4} J, {:.1} s",
@@ -137,11 +187,74 @@ fn dispatch(cli: Cli) -> Result<()> {
                 sm.dissipated_j,
                 sm.wall_s
             );
-            println!("stopped: {} ({})", sm.stop_reason, if sm.completed { "completed" } else { "not completed" });
+            println!(
+                "stopped: {} ({})",
+                sm.stop_reason,
+                if sm.completed {
+                    "completed"
+                } else {
+                    "not completed"
+                }
+            );
             println!("wrote {}", report.out_dir.display());
             Ok(())
         }
+        Command::Bench { scenario, out } => bench(scenario, out),
+        Command::Validate { quick, out, reuse } => validate(quick, out, reuse),
     }
+}
+
+fn bench(scenario: PathBuf, out: Option<PathBuf>) -> Result<()> {
+    let s = load(&scenario, None)?;
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bench", s.name)));
+    let r =
+        rcdem::bench::run(&s, &dir).with_context(|| format!("bench of {}", scenario.display()))?;
+    println!(
+        "{}: {} particles, {} contacts, {} DOFs",
+        r.scenario, r.particles, r.contacts, r.dofs
+    );
+    for f in [&r.implicit, &r.explicit] {
+        println!(
+            "  {:8} {:8.2} s  {:5} steps  {:9} iterations/cycles  {:5} factorizations  peak {:.3} kN at {:.4} mm  k0 {:.2} kN/mm  D {:.4} J  {}",
+            f.solver, f.wall_s, f.steps, f.iterations, f.factorizations, f.peak_load_kn, f.deflection_at_peak_mm,
+            f.initial_stiffness_kn_per_mm, f.dissipated_j, if f.completed { "completed" } else { "not completed" }
+        );
+    }
+    println!(
+        "  implicit phases: assembly {:.2} s, factorization {:.2} s, solves {:.2} s, laws {:.2} s",
+        r.implicit.time_assembly_s,
+        r.implicit.time_factorization_s,
+        r.implicit.time_solve_s,
+        r.implicit.time_laws_s
+    );
+    println!(
+        "  explicit/implicit: time {:.2}, initial stiffness {:+.2} %, peak {:+.2} %, dissipated {:+.2} %",
+        r.speed_ratio,
+        100.0 * r.stiffness_difference,
+        100.0 * r.peak_difference,
+        100.0 * r.dissipation_difference
+    );
+    println!("wrote {}/bench.json, curve_overlay.svg", dir.display());
+    Ok(())
+}
+
+fn validate(quick: bool, out: Option<PathBuf>, reuse: bool) -> Result<()> {
+    let mut opts = rcdem::validate::ValidateOptions {
+        quick,
+        reuse,
+        ..Default::default()
+    };
+    if let Some(o) = out {
+        opts.out_dir = o;
+    }
+    let report = rcdem::validate::run(&opts).context("validation")?;
+    println!(
+        "wrote {} ({} runs, {:.0} s)",
+        report.report_path.display(),
+        report.runs.len(),
+        report.wall_s
+    );
+    Ok(())
 }
 
 fn rayon_threads(n: usize) -> Result<()> {
