@@ -5,11 +5,19 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
     #[error("{path}: cannot read the file: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: not a valid scenario: {message}")]
     Parse { path: PathBuf, message: String },
     #[error("{path}: field `{field}` = {value}: {allowed}")]
-    Invalid { path: PathBuf, field: String, value: String, allowed: String },
+    Invalid {
+        path: PathBuf,
+        field: String,
+        value: String,
+        allowed: String,
+    },
 }
 
 /// A packing request that cannot be met.
@@ -23,7 +31,11 @@ pub enum PackingError {
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
     #[error("model: body {body} ({kind}) is not held: {reason}")]
-    Unsupported { body: usize, kind: String, reason: String },
+    Unsupported {
+        body: usize,
+        kind: String,
+        reason: String,
+    },
     #[error("model: {0}")]
     Invalid(String),
 }
@@ -32,7 +44,11 @@ pub enum ModelError {
 #[derive(Debug, thiserror::Error)]
 pub enum SystemError {
     #[error("the stiffness matrix is singular or not positive definite at equation {equation} (body {body}, {dof}); the structure may have lost its support or a body all its contacts")]
-    Singular { equation: usize, body: usize, dof: &'static str },
+    Singular {
+        equation: usize,
+        body: usize,
+        dof: &'static str,
+    },
     #[error("sparse matrix error: {0}")]
     Faer(String),
 }
@@ -45,7 +61,12 @@ pub enum SolverError {
     #[error(transparent)]
     Model(#[from] ModelError),
     #[error("no convergence at step {step} (load {load_kn:.4} kN, deflection {deflection_mm:.5} mm): {reason}")]
-    NoConvergence { step: usize, load_kn: f64, deflection_mm: f64, reason: String },
+    NoConvergence {
+        step: usize,
+        load_kn: f64,
+        deflection_mm: f64,
+        reason: String,
+    },
     #[error("output: {0}")]
     Output(String),
 }

@@ -7,8 +7,8 @@
 use crate::error::{ModelError, PackingError, ScenarioError, SolverError};
 use crate::implicit::{self, Observer, Outcome};
 use crate::model::Model;
-use crate::packing::{self, Packing, PackingSpec};
 use crate::output::{cracks::write_cracks_svg, curve::write_curve_svg, vtk::VtkSeries};
+use crate::packing::{self, Packing, PackingSpec};
 use crate::record::{CurveWriter, StepRecord, Summary};
 use crate::scenario::{Scenario, SolverKind};
 use std::path::{Path, PathBuf};
@@ -26,11 +26,17 @@ pub enum JobError {
     #[error(transparent)]
     Solver(#[from] SolverError),
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> JobError + '_ {
-    move |source| JobError::Io { path: path.to_path_buf(), source }
+    move |source| JobError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
 }
 
 /// Progress callback: the accepted step and the peak load so far (kN).
@@ -63,7 +69,11 @@ pub fn prepare(s: &Scenario) -> Result<(PackingSpec, Packing, Model), JobError> 
 }
 
 /// Write `packing.csv`, `packing.json` and `packing.svg` into `dir`.
-pub fn write_packing_files(dir: &Path, spec: &PackingSpec, p: &Packing) -> Result<packing::PackingSummary, JobError> {
+pub fn write_packing_files(
+    dir: &Path,
+    spec: &PackingSpec,
+    p: &Packing,
+) -> Result<packing::PackingSummary, JobError> {
     std::fs::create_dir_all(dir).map_err(io(dir))?;
     let summary = packing::summarize(spec, p);
     let csv = dir.join("packing.csv");
@@ -88,7 +98,13 @@ struct Files<'a, 'b> {
 }
 
 impl Observer for Files<'_, '_> {
-    fn on_step(&mut self, model: &Model, u: &[f64], r: &StepRecord, new_peak: bool) -> Result<(), SolverError> {
+    fn on_step(
+        &mut self,
+        model: &Model,
+        u: &[f64],
+        r: &StepRecord,
+        new_peak: bool,
+    ) -> Result<(), SolverError> {
         self.curve
             .push(r)
             .map_err(|e| SolverError::Output(format!("{}: {e}", self.curve_path.display())))?;
@@ -134,7 +150,11 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         peak: 0.0,
         progress: &mut opts.progress,
     };
-    let par = if opts.threads > 1 { faer::Par::rayon(opts.threads) } else { faer::Par::Seq };
+    let par = if opts.threads > 1 {
+        faer::Par::rayon(opts.threads)
+    } else {
+        faer::Par::Seq
+    };
     let outcome = match opts.solver {
         SolverKind::Implicit => {
             let mut settings = implicit::Settings::from_scenario(s, &model);
@@ -180,10 +200,17 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     let kp = dir.join("cracks.svg");
     write_cracks_svg(&kp, &model, &outcome.u, &title).map_err(io(&kp))?;
     if let Some(last) = outcome.records.last() {
-        files.vtk.write(last.step, last.load_kn, &model, &outcome.u).map_err(io(&vtk_dir))?;
+        files
+            .vtk
+            .write(last.step, last.load_kn, &model, &outcome.u)
+            .map_err(io(&vtk_dir))?;
     }
     if let Some(f) = outcome.failure {
         return Err(JobError::Solver(f));
     }
-    Ok(RunReport { summary, outcome, out_dir: dir })
+    Ok(RunReport {
+        summary,
+        outcome,
+        out_dir: dir,
+    })
 }

@@ -26,8 +26,17 @@ fn joints(n: usize, offset: usize) -> Vec<Interaction> {
     (0..n - 1)
         .map(|k| {
             let j = Joint::new([1.0, 0.0], 0.5 * SEG, [1.0, 0.0], 0.5 * SEG);
-            let law = ElastoPlastic { k: j.stiffness(E, AREA, INERTIA), f_max: f64::INFINITY };
-            Interaction::new(Kind::BarBar, offset + k, offset + k + 1, j.kinematics(), Law::ElastoPlastic(law))
+            let law = ElastoPlastic {
+                k: j.stiffness(E, AREA, INERTIA),
+                f_max: f64::INFINITY,
+            };
+            Interaction::new(
+                Kind::BarBar,
+                offset + k,
+                offset + k + 1,
+                j.kinematics(),
+                Law::ElastoPlastic(law),
+            )
         })
         .collect()
 }
@@ -36,8 +45,16 @@ fn cantilever(n: usize, dof: usize) -> (Model, usize) {
     let bodies = segments(n);
     let mut fixed = vec![[false; 3]; n];
     fixed[0] = [true; 3];
-    let m = Model::from_parts(bodies, &fixed, joints(n, 0), &[(n - 1, dof, 1.0)], &[(n - 1, dof, 1.0)], None, 1.0)
-        .unwrap();
+    let m = Model::from_parts(
+        bodies,
+        &fixed,
+        joints(n, 0),
+        &[(n - 1, dof, 1.0)],
+        &[(n - 1, dof, 1.0)],
+        None,
+        1.0,
+    )
+    .unwrap();
     (m, n - 1)
 }
 
@@ -73,7 +90,12 @@ fn pull_out_with_linear_bond_is_the_discrete_cosh() {
     let g = 2.0e4; // axial interface stiffness per segment (N/mm)
     let mut bodies = Vec::new();
     for k in 0..n {
-        bodies.push(Body { kind: BodyKind::Filler, x: [SEG * k as f64, 10.0], size: 2.0, axis: [1.0, 0.0] });
+        bodies.push(Body {
+            kind: BodyKind::Filler,
+            x: [SEG * k as f64, 10.0],
+            size: 2.0,
+            axis: [1.0, 0.0],
+        });
     }
     bodies.extend(segments(n));
     let mut fixed = vec![[true; 3]; n];
@@ -81,8 +103,17 @@ fn pull_out_with_linear_bond_is_the_discrete_cosh() {
     let mut inter = joints(n, n);
     for k in 0..n {
         let iface = Interface::new(bodies[n + k].x, [1.0, 0.0], bodies[k].x);
-        let law = ElastoPlastic { k: [g, 1e7, 1e7], f_max: f64::INFINITY };
-        inter.push(Interaction::new(Kind::BarParticle, n + k, k, iface.kinematics(), Law::ElastoPlastic(law)));
+        let law = ElastoPlastic {
+            k: [g, 1e7, 1e7],
+            f_max: f64::INFINITY,
+        };
+        inter.push(Interaction::new(
+            Kind::BarParticle,
+            n + k,
+            k,
+            iface.kinematics(),
+            Law::ElastoPlastic(law),
+        ));
     }
     let p = 500.0;
     let load = [(2 * n - 1, 0, 1.0)];
@@ -92,9 +123,13 @@ fn pull_out_with_linear_bond_is_the_discrete_cosh() {
     let mu = (1.0 + g / (2.0 * k)).acosh();
     let mut bond_sum = 0.0;
     for j in 1..=n {
-        let exact = p * (mu * (j as f64 - 0.5)).cosh() / (2.0 * k * (mu * n as f64).sinh() * (mu / 2.0).sinh());
+        let exact = p * (mu * (j as f64 - 0.5)).cosh()
+            / (2.0 * k * (mu * n as f64).sinh() * (mu / 2.0).sinh());
         let got = m.body_displacement(n + j - 1, &u)[0];
-        assert!((got - exact).abs() < 1e-9 * exact, "segment {j}: {got} vs {exact}");
+        assert!(
+            (got - exact).abs() < 1e-9 * exact,
+            "segment {j}: {got} vs {exact}"
+        );
         bond_sum += g * got;
     }
     assert!((bond_sum - p).abs() < 1e-9 * p);

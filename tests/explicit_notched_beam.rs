@@ -56,8 +56,8 @@ fn settings_come_from_the_solver_table() {
     assert_eq!(e.tolerance, 2e-5);
     assert_eq!(e.max_cycles, 12345);
     assert_eq!(e.max_deflection, 0.5);
-    assert_eq!(e.min_load_fraction, 0.3);
-    assert_eq!(e.max_steps, 600);
+    assert_eq!(e.min_load_fraction, 0.35);
+    assert_eq!(e.max_steps, 400);
     let text = text.replace("[solver]\n", "[solver]\nadaptive_damping = true\n");
     let s = Scenario::from_toml_str(&text, Path::new("inline.toml")).unwrap();
     assert_eq!(

@@ -20,11 +20,22 @@ fn lattice(kn: f64, ks: f64, eps: [[f64; 2]; 2]) -> (Model, Vec<usize>) {
             let x = l * (i as f64 + 0.5 * (j % 2) as f64);
             let y = l * (3f64.sqrt() / 2.0) * j as f64;
             *slot = bodies.len();
-            bodies.push(Body { kind: BodyKind::Filler, x: [x, y], size: R, axis: [1.0, 0.0] });
+            bodies.push(Body {
+                kind: BodyKind::Filler,
+                x: [x, y],
+                size: R,
+                axis: [1.0, 0.0],
+            });
         }
     }
     let strong = Softening { s0: 1e30, g: 1e30 };
-    let law = MohrCoulomb { kn, ks, tension: strong, shear: strong, mu: 0.0 };
+    let law = MohrCoulomb {
+        kn,
+        ks,
+        tension: strong,
+        shear: strong,
+        mu: 0.0,
+    };
     let mut inter = Vec::new();
     for a in 0..bodies.len() {
         for b in a + 1..bodies.len() {
@@ -116,7 +127,11 @@ fn young_modulus_and_poisson_ratio_of_the_triangular_lattice() {
     let mu = 0.5 * (c11 - c12);
     let e_mod = 4.0 * mu * (lam + mu) / (lam + 2.0 * mu);
     let nu = lam / (lam + 2.0 * mu);
-    close(e_mod, 2.0 * 3f64.sqrt() * kn * (kn + ks) / (T * (3.0 * kn + ks)), 1e-6);
+    close(
+        e_mod,
+        2.0 * 3f64.sqrt() * kn * (kn + ks) / (T * (3.0 * kn + ks)),
+        1e-6,
+    );
     close(nu, (kn - ks) / (3.0 * kn + ks), 1e-6);
 }
 
@@ -127,6 +142,10 @@ fn shear_modulus_of_the_triangular_lattice() {
     let (mut m, cells) = lattice(kn, ks, [[0.0, g], [g, 0.0]]);
     rcdem::implicit::linear::solve_linear(&mut m, 0.0).unwrap();
     let s = stress(&m, &cells);
-    close(s[0][1] / (2.0 * g), 3f64.sqrt() * (kn + ks) / (4.0 * T), 1e-6);
+    close(
+        s[0][1] / (2.0 * g),
+        3f64.sqrt() * (kn + ks) / (4.0 * T),
+        1e-6,
+    );
     close(s[1][0], s[0][1], 1e-9);
 }

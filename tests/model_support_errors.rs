@@ -5,19 +5,39 @@ use rcdem::law::{Elastic, Law};
 use rcdem::model::{Body, BodyKind, Model};
 
 fn disc(x: f64) -> Body {
-    Body { kind: BodyKind::Filler, x: [x, 0.0], size: 2.0, axis: [1.0, 0.0] }
+    Body {
+        kind: BodyKind::Filler,
+        x: [x, 0.0],
+        size: 2.0,
+        axis: [1.0, 0.0],
+    }
 }
 
 fn spring(a: usize, b: usize, xa: f64, xb: f64) -> Interaction {
     let pair = DiscPair::new([xa, 0.0], 2.0, [xb, 0.0], 2.0);
-    Interaction::new(Kind::ParticleParticle, a, b, pair.kinematics(), Law::Elastic(Elastic { k: [1e5, 4e4, 0.0] }))
+    Interaction::new(
+        Kind::ParticleParticle,
+        a,
+        b,
+        pair.kinematics(),
+        Law::Elastic(Elastic { k: [1e5, 4e4, 0.0] }),
+    )
 }
 
 #[test]
 fn a_body_without_a_path_to_a_support_is_named() {
     let bodies = vec![disc(0.0), disc(4.0), disc(20.0)];
     let fixed = vec![[true; 3], [false; 3], [false; 3]];
-    let m = Model::from_parts(bodies, &fixed, vec![spring(0, 1, 0.0, 4.0)], &[], &[], None, 1.0).unwrap();
+    let m = Model::from_parts(
+        bodies,
+        &fixed,
+        vec![spring(0, 1, 0.0, 4.0)],
+        &[],
+        &[],
+        None,
+        1.0,
+    )
+    .unwrap();
     let err = m.check_support().unwrap_err().to_string();
     assert!(err.contains("body 2"), "{err}");
     assert!(err.contains("no path"), "{err}");
@@ -27,8 +47,21 @@ fn a_body_without_a_path_to_a_support_is_named() {
 fn a_model_with_no_fixed_dof_is_refused() {
     let bodies = vec![disc(0.0), disc(4.0)];
     let fixed = vec![[false; 3]; 2];
-    let m = Model::from_parts(bodies, &fixed, vec![spring(0, 1, 0.0, 4.0)], &[], &[], None, 1.0).unwrap();
-    assert!(m.check_support().unwrap_err().to_string().contains("floats"));
+    let m = Model::from_parts(
+        bodies,
+        &fixed,
+        vec![spring(0, 1, 0.0, 4.0)],
+        &[],
+        &[],
+        None,
+        1.0,
+    )
+    .unwrap();
+    assert!(m
+        .check_support()
+        .unwrap_err()
+        .to_string()
+        .contains("floats"));
 }
 
 /// A supported chain of discs with only normal and shear springs leaves the free disc's rotation
@@ -40,8 +73,23 @@ fn a_free_rotation_is_not_a_silent_garbage_solution() {
     let fixed = vec![[true; 3], [false; 3]];
     // only a normal spring: disc 1 is free in uy and θ
     let pair = DiscPair::new([0.0, 0.0], 2.0, [4.0, 0.0], 2.0);
-    let i = Interaction::new(Kind::ParticleParticle, 0, 1, pair.kinematics(), Law::Elastic(Elastic { k: [1e5, 0.0, 0.0] }));
-    let mut m = Model::from_parts(bodies, &fixed, vec![i], &[(1, 0, 1.0)], &[(1, 0, 1.0)], None, 1.0).unwrap();
+    let i = Interaction::new(
+        Kind::ParticleParticle,
+        0,
+        1,
+        pair.kinematics(),
+        Law::Elastic(Elastic { k: [1e5, 0.0, 0.0] }),
+    );
+    let mut m = Model::from_parts(
+        bodies,
+        &fixed,
+        vec![i],
+        &[(1, 0, 1.0)],
+        &[(1, 0, 1.0)],
+        None,
+        1.0,
+    )
+    .unwrap();
     match rcdem::implicit::linear::solve_linear(&mut m, 10.0) {
         Err(e) => {
             let s = e.to_string();

@@ -13,7 +13,11 @@ fn table1_tension_block_has_the_papers_modulus_ratio() {
     let u = rcdem::implicit::linear::solve_linear(&mut model, p).unwrap();
     let elongation = model.deflection.value(&u);
     assert!(elongation > 0.0);
-    let (b, h, t) = (s.specimen.length_mm, s.specimen.depth_mm, s.specimen.thickness_mm);
+    let (b, h, t) = (
+        s.specimen.length_mm,
+        s.specimen.depth_mm,
+        s.specimen.thickness_mm,
+    );
     let e = (p / (b * t)) / (elongation / h);
     let ratio = e / (s.concrete.e_gpa * 1e3);
     eprintln!("E = {:.1} GPa, E/E_c = {ratio:.3}", e / 1e3);

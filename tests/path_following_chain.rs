@@ -7,7 +7,12 @@ use rcdem::law::Softening;
 use rcdem::scenario::Control;
 
 fn settings(control: Control) -> Settings {
-    Settings { control, max_steps: 3000, min_load_fraction: 0.01, ..Settings::default() }
+    Settings {
+        control,
+        max_steps: 3000,
+        min_load_fraction: 0.01,
+        ..Settings::default()
+    }
 }
 
 /// Exact load-point displacement of the chain at load `p` on the softening branch.
@@ -24,15 +29,26 @@ fn run_chain(n: usize, control: Control) -> rcdem::implicit::Outcome {
 fn check_post_peak_path(n: usize, out: &rcdem::implicit::Outcome) {
     let peak = out.records.iter().map(|r| r.load_kn).fold(0.0, f64::max);
     // the peak is the weak contact's strength; a step may straddle it
-    assert!(peak * 1e3 <= 0.99 * T0 * (1.0 + 1e-6) && peak * 1e3 > 0.97 * T0, "peak {peak}");
+    assert!(
+        peak * 1e3 <= 0.99 * T0 * (1.0 + 1e-6) && peak * 1e3 > 0.97 * T0,
+        "peak {peak}"
+    );
     let ipeak = out.records.iter().position(|r| r.load_kn == peak).unwrap();
     let post = &out.records[ipeak + 1..];
     assert!(post.len() > 10, "only {} post-peak steps", post.len());
     for r in post {
         let p = r.load_kn * 1e3;
         let exact = chain_exact(n, p);
-        assert!((r.deflection_mm - exact).abs() <= 1e-6 * exact, "P {p}: {} vs {exact}", r.deflection_mm);
-        assert!(r.energy_error.abs() < 1e-3, "energy error {}", r.energy_error);
+        assert!(
+            (r.deflection_mm - exact).abs() <= 1e-6 * exact,
+            "P {p}: {} vs {exact}",
+            r.deflection_mm
+        );
+        assert!(
+            r.energy_error.abs() < 1e-3,
+            "energy error {}",
+            r.energy_error
+        );
         assert_eq!(r.damaged_contacts, 1, "only the weak contact damages");
     }
 }
@@ -63,24 +79,39 @@ fn chain_of_twenty_snaps_back_on_the_exact_path_and_dissipates_the_weak_contacts
     let steps = 100_000;
     let area: f64 = (0..steps)
         .map(|k| {
-            let (a, b) = (w * k as f64 / steps as f64, w * (k + 1) as f64 / steps as f64);
+            let (a, b) = (
+                w * k as f64 / steps as f64,
+                w * (k + 1) as f64 / steps as f64,
+            );
             0.5 * (soft.phi(a) + soft.phi(b)) * (b - a)
         })
         .sum();
     let exact = 0.5 * s0 * s0 / K + area - 0.5 * p * (s0 / K + w);
     let got = last.dissipated_j * 1e3;
-    assert!((got - exact).abs() < 0.01 * exact, "dissipated {got} vs {exact}");
+    assert!(
+        (got - exact).abs() < 0.01 * exact,
+        "dissipated {got} vs {exact}"
+    );
 }
 
 #[test]
 fn load_point_control_fails_cleanly_where_the_snap_back_starts() {
     let out = run_chain(20, Control::LoadPoint);
-    let err = out.failure.as_ref().expect("load-point control cannot pass a snap-back");
+    let err = out
+        .failure
+        .as_ref()
+        .expect("load-point control cannot pass a snap-back");
     let msg = err.to_string();
     assert!(msg.contains("load_point"), "{msg}");
-    assert!(!out.records.is_empty(), "records before the failure are kept");
+    assert!(
+        !out.records.is_empty(),
+        "records before the failure are kept"
+    );
     let peak = out.records.iter().map(|r| r.load_kn).fold(0.0, f64::max);
-    assert!(peak * 1e3 > 0.98 * T0, "reached the peak region before failing: {peak}");
+    assert!(
+        peak * 1e3 > 0.98 * T0,
+        "reached the peak region before failing: {peak}"
+    );
 }
 
 /// One softening contact in series with a spring: snap-back exactly when the spring is softer
@@ -98,7 +129,11 @@ fn softening_contact_in_series_snaps_back_iff_the_spring_is_softer_than_the_slop
             let p = r.load_kn * 1e3;
             if p < T0 * 0.999 && r.dissipated_j > 0.0 {
                 let exact = T0 / K + softening_opening(T0, G, p) + p / k_e;
-                assert!((r.deflection_mm - exact).abs() <= 1e-6 * exact, "{} vs {exact}", r.deflection_mm);
+                assert!(
+                    (r.deflection_mm - exact).abs() <= 1e-6 * exact,
+                    "{} vs {exact}",
+                    r.deflection_mm
+                );
             }
         }
     }
@@ -112,7 +147,10 @@ fn reinforced_weak_link_cracks_snaps_back_rehardens_and_yields() {
     let n = 20;
     let (kb, fy) = (2.0e3, 300.0);
     let mut m = chain(n, n / 2, Some((kb, fy)));
-    let s = Settings { max_deflection: 0.3, ..settings(Control::Auto) };
+    let s = Settings {
+        max_deflection: 0.3,
+        ..settings(Control::Auto)
+    };
     let out = run(&mut m, &s, &mut NoObserver).unwrap();
     assert!(out.failure.is_none(), "{:?}", out.failure);
     assert!(out.completed, "{}", out.stop_reason);
@@ -128,14 +166,32 @@ fn reinforced_weak_link_cracks_snaps_back_rehardens_and_yields() {
         } else {
             d
         };
-        assert!((d - expected_d).abs() <= 1e-5 * expected_d.max(1e-3), "step {}: δ {d} vs {expected_d} (P {p})", r.step);
+        assert!(
+            (d - expected_d).abs() <= 1e-5 * expected_d.max(1e-3),
+            "step {}: δ {d} vs {expected_d} (P {p})",
+            r.step
+        );
         assert!(r.energy_error.abs() < 1e-3);
     }
-    assert!(out.records.iter().any(|r| r.snap_back == 1), "snap-back followed");
+    assert!(
+        out.records.iter().any(|r| r.snap_back == 1),
+        "snap-back followed"
+    );
     let last = out.records.last().unwrap();
-    assert!((last.load_kn * 1e3 - fy).abs() < 1e-6 * fy, "yield plateau reached: {}", last.load_kn);
-    let trough = out.records.iter().map(|r| r.load_kn).fold(f64::INFINITY, f64::min);
-    assert!(trough * 1e3 < 0.5 * fy, "the load fell after cracking before re-hardening: {trough}");
+    assert!(
+        (last.load_kn * 1e3 - fy).abs() < 1e-6 * fy,
+        "yield plateau reached: {}",
+        last.load_kn
+    );
+    let trough = out
+        .records
+        .iter()
+        .map(|r| r.load_kn)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        trough * 1e3 < 0.5 * fy,
+        "the load fell after cracking before re-hardening: {trough}"
+    );
 }
 
 /// A Mohr–Coulomb contact under constant compression N: stick until C0 + μN, softening to pure
@@ -145,16 +201,32 @@ fn mohr_coulomb_patch_under_constant_compression() {
     let n_force = 2000.0;
     let law = patch_law();
     let mut m = shear_patch(n_force);
-    let s = Settings { max_deflection: 0.2, min_load_fraction: 0.0, ..settings(Control::Auto) };
+    let s = Settings {
+        max_deflection: 0.2,
+        min_load_fraction: 0.0,
+        ..settings(Control::Auto)
+    };
     let out = run(&mut m, &s, &mut NoObserver).unwrap();
     assert!(out.failure.is_none(), "{:?}", out.failure);
     let peak = out.records.iter().map(|r| r.load_kn).fold(0.0, f64::max) * 1e3;
     let onset = law.shear.s0 + law.mu * n_force;
-    assert!(peak <= onset * (1.0 + 1e-6) && peak > 0.99 * onset, "peak {peak} vs C0 + μN = {onset}");
+    assert!(
+        peak <= onset * (1.0 + 1e-6) && peak > 0.99 * onset,
+        "peak {peak} vs C0 + μN = {onset}"
+    );
     let last = out.records.last().unwrap();
-    assert!((last.load_kn * 1e3 - law.mu * n_force).abs() < 1e-6 * law.mu * n_force, "residual {}", last.load_kn);
+    assert!(
+        (last.load_kn * 1e3 - law.mu * n_force).abs() < 1e-6 * law.mu * n_force,
+        "residual {}",
+        last.load_kn
+    );
     for r in &out.records {
-        assert!(r.energy_error.abs() < 1e-3, "step {}: energy error {}", r.step, r.energy_error);
+        assert!(
+            r.energy_error.abs() < 1e-3,
+            "step {}: energy error {}",
+            r.step,
+            r.energy_error
+        );
     }
     let h = &m.interactions[0].committed;
     assert_eq!(h.damage, 1.0);

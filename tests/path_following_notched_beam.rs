@@ -26,11 +26,16 @@ fn solve(control: Control, step_cap: Option<f64>) -> Outcome {
 fn load_at_cmod(r: &[StepRecord], cmod: f64) -> Option<f64> {
     let lo = |w: &[StepRecord]| w[0].cmod_mm.min(w[1].cmod_mm);
     let hi = |w: &[StepRecord]| w[0].cmod_mm.max(w[1].cmod_mm);
-    let with_origin: Vec<StepRecord> = std::iter::once(StepRecord::default()).chain(r.iter().cloned()).collect();
-    with_origin.windows(2).find(|w| lo(w) <= cmod && cmod <= hi(w) && hi(w) > lo(w)).map(|w| {
-        let t = (cmod - w[0].cmod_mm) / (w[1].cmod_mm - w[0].cmod_mm);
-        w[0].load_kn + t * (w[1].load_kn - w[0].load_kn)
-    })
+    let with_origin: Vec<StepRecord> = std::iter::once(StepRecord::default())
+        .chain(r.iter().cloned())
+        .collect();
+    with_origin
+        .windows(2)
+        .find(|w| lo(w) <= cmod && cmod <= hi(w) && hi(w) > lo(w))
+        .map(|w| {
+            let t = (cmod - w[0].cmod_mm) / (w[1].cmod_mm - w[0].cmod_mm);
+            w[0].load_kn + t * (w[1].load_kn - w[0].load_kn)
+        })
 }
 
 fn peak(r: &[StepRecord]) -> f64 {
@@ -43,15 +48,30 @@ fn energy_balance_every_step_and_single_valued_load_cmod() {
     assert!(out.completed, "{}", out.stop_reason);
     let p = peak(&out.records);
     let last = out.records.last().unwrap();
-    assert!(last.load_kn < 0.4 * p, "softened to {} of the peak", last.load_kn / p);
+    assert!(
+        last.load_kn < 0.4 * p,
+        "softened to {} of the peak",
+        last.load_kn / p
+    );
     // Load–CMOD single-valued: on this small ligament (about eight contacts across) a contact
     // failing drops the load at an almost constant CMOD, where CMOD may recede by a few
     // micrometres (a local CMOD snap-back at the event); it never recedes by more than 2 % of its
     // value, and it grows over the run.
     let mut cmod = 0.0f64;
     for r in &out.records {
-        assert!(r.energy_error.abs() <= 1e-3, "step {}: |W − E − D|/W = {}", r.step, r.energy_error);
-        assert!(r.cmod_mm > 0.98 * cmod, "step {}: CMOD {} after {}", r.step, r.cmod_mm, cmod);
+        assert!(
+            r.energy_error.abs() <= 1e-3,
+            "step {}: |W − E − D|/W = {}",
+            r.step,
+            r.energy_error
+        );
+        assert!(
+            r.cmod_mm > 0.98 * cmod,
+            "step {}: CMOD {} after {}",
+            r.step,
+            r.cmod_mm,
+            cmod
+        );
         cmod = cmod.max(r.cmod_mm);
     }
     assert!(last.dissipated_j > 0.0);
@@ -63,10 +83,18 @@ fn half_the_step_size_gives_the_same_curve() {
     let b = solve(Control::Auto, Some(2e-4));
     let (pa, pb) = (peak(&a.records), peak(&b.records));
     assert!((pa - pb).abs() < 0.02 * pa, "peaks {pa} vs {pb}");
-    let end = a.records.last().unwrap().cmod_mm.min(b.records.last().unwrap().cmod_mm);
+    let end = a
+        .records
+        .last()
+        .unwrap()
+        .cmod_mm
+        .min(b.records.last().unwrap().cmod_mm);
     for k in 1..20 {
         let c = end * k as f64 / 20.0;
-        let (la, lb) = (load_at_cmod(&a.records, c).unwrap(), load_at_cmod(&b.records, c).unwrap());
+        let (la, lb) = (
+            load_at_cmod(&a.records, c).unwrap(),
+            load_at_cmod(&b.records, c).unwrap(),
+        );
         assert!((la - lb).abs() < 0.03 * pa, "CMOD {c}: {la} vs {lb}");
     }
 }
@@ -78,7 +106,12 @@ fn cmod_based_and_dissipation_control_give_the_same_curve() {
     assert!(b.records.iter().any(|r| r.control == "dissipation"));
     let (pa, pb) = (peak(&a.records), peak(&b.records));
     assert!((pa - pb).abs() < 0.02 * pa, "peaks {pa} vs {pb}");
-    let end = a.records.last().unwrap().cmod_mm.min(b.records.last().unwrap().cmod_mm);
+    let end = a
+        .records
+        .last()
+        .unwrap()
+        .cmod_mm
+        .min(b.records.last().unwrap().cmod_mm);
     let mut compared = 0;
     for k in 1..20 {
         let c = end * k as f64 / 20.0;

@@ -18,7 +18,11 @@ pub struct Anderson {
 impl Anderson {
     /// Acceleration with memory `m` (0 = plain iteration).
     pub fn new(m: usize) -> Self {
-        Anderson { m, xs: Vec::new(), fs: Vec::new() }
+        Anderson {
+            m,
+            xs: Vec::new(),
+            fs: Vec::new(),
+        }
     }
 
     /// Forget the history (after a refactorization or a bad step).
@@ -69,7 +73,8 @@ impl Anderson {
                 continue;
             }
             for (i, o) in out.iter_mut().enumerate() {
-                *o -= g * ((self.xs[j + 1][i] - self.xs[j][i]) + (self.fs[j + 1][i] - self.fs[j][i]));
+                *o -=
+                    g * ((self.xs[j + 1][i] - self.xs[j][i]) + (self.fs[j + 1][i] - self.fs[j][i]));
             }
         }
         out

@@ -51,7 +51,10 @@ impl Constraint {
 
     /// A linear constraint on a gauge.
     pub fn gauge(kind: ControlKind, g: &Gauge, n: usize) -> Self {
-        Constraint::Linear { kind, h: g.dense(n) }
+        Constraint::Linear {
+            kind,
+            h: g.dense(n),
+        }
     }
 
     /// Local control on interaction `i`'s normal opening.
@@ -64,15 +67,27 @@ impl Constraint {
                 h[e] += inter.kin.rows[0][k];
             }
         }
-        Constraint::Linear { kind: ControlKind::Local, h }
+        Constraint::Linear {
+            kind: ControlKind::Local,
+            h,
+        }
     }
 
     /// Value `c` and gradient `h` at `u` (model evaluated at `u`).
-    pub fn value_and_gradient(&self, model: &Model, u: &[f64], u0: &[f64], h_out: &mut [f64]) -> f64 {
+    pub fn value_and_gradient(
+        &self,
+        model: &Model,
+        u: &[f64],
+        u0: &[f64],
+        h_out: &mut [f64],
+    ) -> f64 {
         match self {
             Constraint::Linear { h, .. } => {
                 h_out.copy_from_slice(h);
-                h.iter().zip(u.iter().zip(u0)).map(|(a, (x, y))| a * (x - y)).sum()
+                h.iter()
+                    .zip(u.iter().zip(u0))
+                    .map(|(a, (x, y))| a * (x - y))
+                    .sum()
             }
             Constraint::Dissipation => dissipation(model, h_out),
         }
@@ -87,7 +102,9 @@ pub fn most_damaged_opening(model: &Model) -> Option<usize> {
         if i.kind != Kind::ParticleParticle {
             continue;
         }
-        let Law::MohrCoulomb(l) = &i.law else { continue };
+        let Law::MohrCoulomb(l) = &i.law else {
+            continue;
+        };
         let h = &i.committed;
         let dn = h.rel[0];
         if h.damage >= 0.999 || dn <= 0.0 {
@@ -141,7 +158,11 @@ fn dissipation(model: &Model, h_out: &mut [f64]) -> f64 {
                 envelope[0] = true;
             }
         }
-        let base = if envelope[0] { inter.step_dissipation(at) } else { dd };
+        let base = if envelope[0] {
+            inter.step_dissipation(at)
+        } else {
+            dd
+        };
         let mut grad = [0.0; 3];
         for k in 0..3 {
             if inter.kin.rows[k].iter().all(|&b| b == 0.0) {

@@ -104,14 +104,26 @@ impl Settings {
 /// Receives every converged step as it is accepted (writes files as the run goes).
 pub trait Observer {
     /// Called after each accepted step; `u` is the converged displacement vector.
-    fn on_step(&mut self, model: &Model, u: &[f64], record: &StepRecord, new_peak: bool) -> Result<(), SolverError>;
+    fn on_step(
+        &mut self,
+        model: &Model,
+        u: &[f64],
+        record: &StepRecord,
+        new_peak: bool,
+    ) -> Result<(), SolverError>;
 }
 
 /// An observer that keeps nothing (tests keep the records of [`Outcome`]).
 pub struct NoObserver;
 
 impl Observer for NoObserver {
-    fn on_step(&mut self, _: &Model, _: &[f64], _: &StepRecord, _: bool) -> Result<(), SolverError> {
+    fn on_step(
+        &mut self,
+        _: &Model,
+        _: &[f64],
+        _: &StepRecord,
+        _: bool,
+    ) -> Result<(), SolverError> {
         Ok(())
     }
 }
@@ -220,7 +232,15 @@ impl<'a> State<'a> {
     }
 
     /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`.
-    fn try_step(&mut self, step: usize, con: &Constraint, dtau: f64, u0: &[f64], lam0: f64, lock: bool) -> Result<Converged, StepFailure> {
+    fn try_step(
+        &mut self,
+        step: usize,
+        con: &Constraint,
+        dtau: f64,
+        u0: &[f64],
+        lam0: f64,
+        lock: bool,
+    ) -> Result<Converged, StepFailure> {
         let n = self.n;
         if self.factored_at != Some(step) {
             self.evaluate(u0, false);
@@ -232,7 +252,11 @@ impl<'a> State<'a> {
         let mut aa = Anderson::new(self.s.anderson);
         let scale_l = {
             let nrm = self.du_i.iter().map(|v| v * v).sum::<f64>().sqrt();
-            if nrm > 0.0 { nrm } else { 1.0 }
+            if nrm > 0.0 {
+                nrm
+            } else {
+                1.0
+            }
         };
         let weights = vec![1.0; n + 1];
         let gtol_rel = match con.kind() {
@@ -258,17 +282,31 @@ impl<'a> State<'a> {
             let c = con.value_and_gradient(self.model, &self.u, u0, &mut self.h);
             let g = c - dtau;
             // constraint tolerance: relative to the step, with the round-off floor of hᵀu
-            let round_off: f64 = 1e-14 * self.h.iter().zip(&self.u).map(|(a, b)| (a * b).abs()).sum::<f64>();
-            let gtol = (gtol_rel * dtau.abs()).max(round_off).max(f64::MIN_POSITIVE);
+            let round_off: f64 = 1e-14
+                * self
+                    .h
+                    .iter()
+                    .zip(&self.u)
+                    .map(|(a, b)| (a * b).abs())
+                    .sum::<f64>();
+            let gtol = (gtol_rel * dtau.abs())
+                .max(round_off)
+                .max(f64::MIN_POSITIVE);
             let (rt, rr) = self.residual_norms();
             let fref = self.f_ref();
             let res = rt.max(rr / self.model.mean_radius) / fref;
             if !res.is_finite() || !g.is_finite() {
-                return Err(StepFailure::NoConvergence(format!("non-finite residual at iteration {it}")));
+                return Err(StepFailure::NoConvergence(format!(
+                    "non-finite residual at iteration {it}"
+                )));
             }
             let active = (ev.damaging, ev.slipping);
             if self.trace_iterations {
-                eprintln!("    it {it}: res {res:.3e} (rot {:.3e}) g/Δτ {:.3e} active {active:?}", rr / self.model.mean_radius / fref, g / dtau);
+                eprintln!(
+                    "    it {it}: res {res:.3e} (rot {:.3e}) g/Δτ {:.3e} active {active:?}",
+                    rr / self.model.mean_radius / fref,
+                    g / dtau
+                );
             }
             last_res = res;
             last_g = g;
@@ -280,7 +318,11 @@ impl<'a> State<'a> {
             // the active set must be unchanged, unless a contact sitting exactly on its envelope
             // flickers between loading and unloading while the residual stays converged
             if balanced && (active == last_active || balanced_count >= 3) {
-                return Ok(Converged { iterations: it, residual: res, loose: false });
+                return Ok(Converged {
+                    iterations: it,
+                    residual: res,
+                    loose: false,
+                });
             }
             last_active = active;
             if it == self.s.max_iterations {
@@ -297,7 +339,9 @@ impl<'a> State<'a> {
                 break;
             }
             if res > 1e8 {
-                return Err(StepFailure::NoConvergence(format!("residual diverged ({res:.3e} F_ref) at iteration {it}")));
+                return Err(StepFailure::NoConvergence(format!(
+                    "residual diverged ({res:.3e} F_ref) at iteration {it}"
+                )));
             }
             if it > 0 && it % self.s.refactor_every == 0 && !refactored {
                 // poor contraction: refactor with the secant of the current iterate
@@ -308,10 +352,17 @@ impl<'a> State<'a> {
             }
             let t = Instant::now();
             self.du_ii.copy_from_slice(&self.r);
-            self.system.solve_in_place(&mut self.du_ii, 1).map_err(|e| StepFailure::Fatal(e.into()))?;
+            self.system
+                .solve_in_place(&mut self.du_ii, 1)
+                .map_err(|e| StepFailure::Fatal(e.into()))?;
             self.timings.solve += t.elapsed().as_secs_f64();
             let den: f64 = self.h.iter().zip(&self.du_i).map(|(a, b)| a * b).sum();
-            let num: f64 = g + self.h.iter().zip(&self.du_ii).map(|(a, b)| a * b).sum::<f64>();
+            let num: f64 = g + self
+                .h
+                .iter()
+                .zip(&self.du_ii)
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
             let hnorm = self.h.iter().map(|v| v.abs()).fold(0.0, f64::max);
             let dnorm = self.du_i.iter().map(|v| v.abs()).fold(0.0, f64::max);
             if den.abs() <= 1e-14 * hnorm * dnorm || hnorm == 0.0 {
@@ -340,7 +391,11 @@ impl<'a> State<'a> {
             let u = std::mem::take(&mut self.u);
             self.evaluate(&u, lock);
             self.u = u;
-            return Ok(Converged { iterations: best_it, residual: best_res, loose: true });
+            return Ok(Converged {
+                iterations: best_it,
+                residual: best_res,
+                loose: true,
+            });
         }
         Err(StepFailure::NoConvergence(format!(
             "no convergence within {} iterations (best residual {best_res:.3e} F_ref, last {:.3e}, constraint residual {:.3e}, {} damaging / {} slipping contacts)",
@@ -361,7 +416,11 @@ impl<'a> State<'a> {
         let (rt, rr) = self.residual_norms();
         let res = rt.max(rr / self.model.mean_radius) / self.f_ref();
         if res <= LOOSE_FACTOR * self.s.tolerance {
-            Ok(Converged { residual: res, loose: c.loose || res > self.s.tolerance, ..c })
+            Ok(Converged {
+                residual: res,
+                loose: c.loose || res > self.s.tolerance,
+                ..c
+            })
         } else {
             Err(StepFailure::NoConvergence(format!(
                 "the damage-locked solution is not an equilibrium of the unlocked laws (residual {res:.3e} F_ref)"
@@ -377,7 +436,15 @@ impl<'a> State<'a> {
     /// That solution is taken when it is consistent — the held contacts unload (their unheld law
     /// gives no damage growth at the new state) and it is an equilibrium of the unheld laws —
     /// and passes the step limits; otherwise the first solution stands.
-    fn localize(&mut self, step: usize, con: &Constraint, dtau: f64, u0: &[f64], lam0: f64, audit: &Audit) -> Option<Converged> {
+    fn localize(
+        &mut self,
+        step: usize,
+        con: &Constraint,
+        dtau: f64,
+        u0: &[f64],
+        lam0: f64,
+        audit: &Audit,
+    ) -> Option<Converged> {
         let growth = |i: &crate::interaction::Interaction| i.trial.damage - i.committed.damage;
         let damaging: Vec<usize> = (0..self.model.interactions.len())
             .filter(|&k| growth(&self.model.interactions[k]) > 0.0)
@@ -385,9 +452,9 @@ impl<'a> State<'a> {
         if damaging.len() < 2 {
             return None;
         }
-        let leader = *damaging
-            .iter()
-            .max_by(|&&a, &&b| growth(&self.model.interactions[a]).total_cmp(&growth(&self.model.interactions[b])))?;
+        let leader = *damaging.iter().max_by(|&&a, &&b| {
+            growth(&self.model.interactions[a]).total_cmp(&growth(&self.model.interactions[b]))
+        })?;
         let centre = |k: usize| {
             let i = &self.model.interactions[k];
             let (a, b) = (&self.model.bodies[i.a], &self.model.bodies[i.b]);
@@ -417,7 +484,9 @@ impl<'a> State<'a> {
         }
         let accepted = held.ok().and_then(|c| {
             let c = self.unlocked_equilibrium(c).ok()?;
-            let unloads = far.iter().all(|&k| !self.model.interactions[k].response.status.damaging);
+            let unloads = far
+                .iter()
+                .all(|&k| !self.model.interactions[k].response.status.damaging);
             (unloads && self.check_limits(audit, u0, lam0).is_ok()).then_some(c)
         });
         if accepted.is_none() {
@@ -428,7 +497,10 @@ impl<'a> State<'a> {
             self.evaluate(&u, false);
             self.u = u;
         } else if self.trace_iterations || std::env::var_os("RCDEM_TRACE").is_some() {
-            eprintln!("step {step}: localized on interaction {leader}, {} competing contacts unload", far.len());
+            eprintln!(
+                "step {step}: localized on interaction {leader}, {} competing contacts unload",
+                far.len()
+            );
         }
         accepted
     }
@@ -444,8 +516,18 @@ impl<'a> State<'a> {
                 self.r[e] = self.model.dead_load[e] - self.f_int[e];
             }
             let (rt, rr) = self.residual_norms();
-            let fref = self.model.dead_load.iter().map(|v| v * v).sum::<f64>().sqrt().max(self.f_scale);
-            if it > 0 && rt <= self.s.tolerance * fref && rr <= self.s.tolerance * fref * self.model.mean_radius {
+            let fref = self
+                .model
+                .dead_load
+                .iter()
+                .map(|v| v * v)
+                .sum::<f64>()
+                .sqrt()
+                .max(self.f_scale);
+            if it > 0
+                && rt <= self.s.tolerance * fref
+                && rr <= self.s.tolerance * fref * self.model.mean_radius
+            {
                 self.model.commit();
                 return Ok(());
             }
@@ -470,18 +552,32 @@ impl<'a> State<'a> {
             if let Some(g) = &self.model.cmod {
                 let (c0, c1) = (g.value(u0), g.value(&self.u));
                 if c1 < c0 {
-                    return Err(StepFailure::Limits(format!("CMOD decreased ({c0:.4e} → {c1:.4e} mm)")));
+                    return Err(StepFailure::Limits(format!(
+                        "CMOD decreased ({c0:.4e} → {c1:.4e} mm)"
+                    )));
                 }
             }
         }
         // energy of the step: the trapezoidal external work must match the laws' stored and
         // dissipated energy (a step across a kink of many envelopes, or a spurious branch, fails)
         let w = audit.work + step_work(self.model, &self.u, u0, lam0, self.lam);
-        let stored: f64 = self.model.interactions.iter().map(|i| i.response.stored).sum();
-        let dissipated: f64 = self.model.interactions.iter().map(|i| i.trial.dissipated()).sum();
+        let stored: f64 = self
+            .model
+            .interactions
+            .iter()
+            .map(|i| i.response.stored)
+            .sum();
+        let dissipated: f64 = self
+            .model
+            .interactions
+            .iter()
+            .map(|i| i.trial.dissipated())
+            .sum();
         let total_error = w - stored - dissipated;
         let step_error = total_error - audit.error;
-        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs() || total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs() {
+        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs()
+            || total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs()
+        {
             return Err(StepFailure::Limits(format!(
                 "energy balance of the step off by {:.2e} of the external work",
                 step_error / w
@@ -500,14 +596,21 @@ impl<'a> State<'a> {
                 new_damaged += 1;
             }
             if d1 - d0 > self.s.max_damage_increment {
-                return Err(StepFailure::Limits(format!("damage of interaction {k} grew by {:.3}", d1 - d0)));
+                return Err(StepFailure::Limits(format!(
+                    "damage of interaction {k} grew by {:.3}",
+                    d1 - d0
+                )));
             }
             if d0 == 0.0 && d1 >= 0.999 {
-                return Err(StepFailure::Limits(format!("interaction {k} went from intact to broken")));
+                return Err(StepFailure::Limits(format!(
+                    "interaction {k} went from intact to broken"
+                )));
             }
         }
         if new_damaged > self.s.max_new_damaged {
-            return Err(StepFailure::Limits(format!("{new_damaged} contacts newly damaged")));
+            return Err(StepFailure::Limits(format!(
+                "{new_damaged} contacts newly damaged"
+            )));
         }
         Ok(())
     }
@@ -584,7 +687,11 @@ fn first_damage_load(st: &mut State, u_base: &[f64], u1: &[f64]) -> f64 {
 
 /// Follow the load path of `model` (SPEC §5). Everything is reported to `obs` as it converges;
 /// a failure is returned inside the [`Outcome`] with all records before it.
-pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Result<Outcome, SolverError> {
+pub fn run(
+    model: &mut Model,
+    settings: &Settings,
+    obs: &mut dyn Observer,
+) -> Result<Outcome, SolverError> {
     model.check_support()?;
     let n = model.n_eq();
     let system = System::new(model, settings.par)?;
@@ -605,7 +712,9 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         f_scale: 0.0,
         peak: 0.0,
         timings: Timings::default(),
-        trace_iterations: std::env::var("RCDEM_TRACE").map(|v| v == "2").unwrap_or(false),
+        trace_iterations: std::env::var("RCDEM_TRACE")
+            .map(|v| v == "2")
+            .unwrap_or(false),
         monotone_cmod: false,
         size,
     };
@@ -634,7 +743,11 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                 _ => None,
             })
             .collect();
-        if g.is_empty() { 1.0 } else { g.iter().sum::<f64>() / g.len() as f64 }
+        if g.is_empty() {
+            1.0
+        } else {
+            g.iter().sum::<f64>() / g.len() as f64
+        }
     };
     // equilibrium under the dead load alone (λ = 0), then the elastic response to f̂
     let zero = vec![0.0; n];
@@ -648,7 +761,11 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
     let u_base = st.u.clone();
     let lam_crit = first_damage_load(&mut st, &u_base, &u1);
     st.evaluate(&u_base, false);
-    let lam1 = if lam_crit.is_finite() { settings.first_step_fraction * lam_crit } else { 1.0 };
+    let lam1 = if lam_crit.is_finite() {
+        settings.first_step_fraction * lam_crit
+    } else {
+        1.0
+    };
     let gauge_rate = |kind: ControlKind, model: &Model| -> f64 {
         match kind {
             ControlKind::LoadPoint => model.deflection.value(&u1),
@@ -672,15 +789,27 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         )));
     }
     // the first step is elastic: always a displacement-type control
-    let first_kind = if matches!(current, ControlKind::Cmod) { ControlKind::Cmod } else { ControlKind::LoadPoint };
+    let first_kind = if matches!(current, ControlKind::Cmod) {
+        ControlKind::Cmod
+    } else {
+        ControlKind::LoadPoint
+    };
     let mut dtau = max_disp_step(first_kind, st.model);
     let mut first = true;
 
     let mut records: Vec<StepRecord> = Vec::new();
     // a dead load is taken as applied gradually before the path starts: its work so far equals
     // the energy stored under it
-    let mut w_ext: f64 = st.model.interactions.iter().map(|i| i.committed_stored).sum();
-    let mut audit = Audit { work: w_ext, error: 0.0 };
+    let mut w_ext: f64 = st
+        .model
+        .interactions
+        .iter()
+        .map(|i| i.committed_stored)
+        .sum();
+    let mut audit = Audit {
+        work: w_ext,
+        error: 0.0,
+    };
     let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
     let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
     let mut rising = 0usize;
@@ -693,7 +822,11 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
     'steps: for step in 1..=settings.max_steps {
         let u0 = st.u.clone();
         let lam0 = st.lam;
-        let damaged_now = st.model.interactions.iter().any(|i| i.committed.damage > 0.0);
+        let damaged_now = st
+            .model
+            .interactions
+            .iter()
+            .any(|i| i.committed.damage > 0.0);
         // dissipation control cannot start before damage exists (SPEC §5)
         let kind_this = if first {
             first_kind
@@ -704,10 +837,20 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         };
         // Attempts: the step's control at Δτ, then (auto) every other usable control at its own
         // size; all of them halved together, up to `max_halvings` times (SPEC §5 step control).
-        let damaged = st.model.interactions.iter().any(|i| i.committed.damage > 0.0);
+        let damaged = st
+            .model
+            .interactions
+            .iter()
+            .any(|i| i.committed.damage > 0.0);
         let mut candidates = vec![(kind_this, dtau)];
         if auto && !first {
-            for k in [ControlKind::Local, ControlKind::Dissipation, settings.base, ControlKind::LoadPoint, ControlKind::Cmod] {
+            for k in [
+                ControlKind::Local,
+                ControlKind::Dissipation,
+                settings.base,
+                ControlKind::LoadPoint,
+                ControlKind::Cmod,
+            ] {
                 let usable = match k {
                     ControlKind::Dissipation => damaged,
                     ControlKind::Cmod => st.model.cmod.is_some(),
@@ -715,8 +858,12 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                 };
                 if usable && !candidates.iter().any(|c| c.0 == k) {
                     let size = match k {
-                        ControlKind::LoadPoint => positive(last_incr[0], max_disp_step(k, st.model) * 0.02),
-                        ControlKind::Cmod => positive(last_incr[1], max_disp_step(k, st.model) * 0.02),
+                        ControlKind::LoadPoint => {
+                            positive(last_incr[0], max_disp_step(k, st.model) * 0.02)
+                        }
+                        ControlKind::Cmod => {
+                            positive(last_incr[1], max_disp_step(k, st.model) * 0.02)
+                        }
                         ControlKind::Dissipation => positive(last_incr[2], 1e-3 * mean_g),
                         ControlKind::Local => local_size(st.model),
                     };
@@ -727,8 +874,10 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         let mut last_reason = String::new();
         let mut accepted = None;
         // the step's own control is halved twice before the others are tried
-        let mut attempts: Vec<(ControlKind, f64, usize)> =
-            (0..OWN_HALVINGS.min(settings.max_halvings + 1)).map(|l| (kind_this, dtau, l)).collect();
+        let mut attempts: Vec<(ControlKind, f64, usize)> = (0..OWN_HALVINGS
+            .min(settings.max_halvings + 1))
+            .map(|l| (kind_this, dtau, l))
+            .collect();
         for level in 0..=settings.max_halvings {
             for &(kind, size0) in &candidates {
                 if kind == kind_this && level < OWN_HALVINGS {
@@ -757,10 +906,14 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                     // competing softening contacts can make the secant iteration cycle: retry
                     // with damage locked at its running maximum over the iterations (SPEC §5)
                     st.model.rollback();
-                    attempt = st.try_step(step, &con, size, &u0, lam0, true).and_then(|c| st.unlocked_equilibrium(c));
+                    attempt = st
+                        .try_step(step, &con, size, &u0, lam0, true)
+                        .and_then(|c| st.unlocked_equilibrium(c));
                 }
                 let attempt = match attempt {
-                    Ok(c) if level < settings.max_halvings && !first => st.check_limits(&audit, &u0, lam0).map(|_| c),
+                    Ok(c) if level < settings.max_halvings && !first => {
+                        st.check_limits(&audit, &u0, lam0).map(|_| c)
+                    }
                     other => other,
                 };
                 match attempt {
@@ -804,12 +957,27 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         let dissipated: f64 = st.model.dissipated().iter().sum();
         let d_step = dissipated - d_before;
         w_ext += step_work(st.model, &st.u, &u0, lam0, st.lam);
-        let stored: f64 = st.model.interactions.iter().map(|i| i.committed_stored).sum();
+        let stored: f64 = st
+            .model
+            .interactions
+            .iter()
+            .map(|i| i.committed_stored)
+            .sum();
         let defl = st.model.deflection.value(&st.u);
         let defl0 = st.model.deflection.value(&u0);
-        let cmod = st.model.cmod.as_ref().map(|g| g.value(&st.u)).unwrap_or(0.0);
+        let cmod = st
+            .model
+            .cmod
+            .as_ref()
+            .map(|g| g.value(&st.u))
+            .unwrap_or(0.0);
         let cmod0 = st.model.cmod.as_ref().map(|g| g.value(&u0)).unwrap_or(0.0);
-        last_incr = [(defl - defl0).abs(), (cmod - cmod0).abs(), d_step.max(0.0), 0.0];
+        last_incr = [
+            (defl - defl0).abs(),
+            (cmod - cmod0).abs(),
+            d_step.max(0.0),
+            0.0,
+        ];
         let new_peak = st.lam > st.peak;
         if new_peak {
             st.peak = st.lam;
@@ -821,8 +989,15 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
             _ => used_size > 0.0,
         };
         let snap = defl < defl0 && st.lam < lam0 && control_grew;
-        let energy_error = if w_ext.abs() > 0.0 { (w_ext - stored - dissipated) / w_ext } else { 0.0 };
-        audit = Audit { work: w_ext, error: w_ext - stored - dissipated };
+        let energy_error = if w_ext.abs() > 0.0 {
+            (w_ext - stored - dissipated) / w_ext
+        } else {
+            0.0
+        };
+        audit = Audit {
+            work: w_ext,
+            error: w_ext - stored - dissipated,
+        };
         let rec = StepRecord {
             step,
             control: used_kind.name().to_string(),
@@ -854,7 +1029,10 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                 energy_error
             );
         }
-        if std::env::var("RCDEM_TRACE").map(|v| v == "3").unwrap_or(false) {
+        if std::env::var("RCDEM_TRACE")
+            .map(|v| v == "3")
+            .unwrap_or(false)
+        {
             trace_damaging(st.model, &u0);
         }
         obs.on_step(st.model, &st.u, &rec, new_peak)?;
@@ -889,7 +1067,9 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         // switching (auto)
         if auto {
             match current {
-                ControlKind::LoadPoint | ControlKind::Local if settings.base == ControlKind::LoadPoint => {
+                ControlKind::LoadPoint | ControlKind::Local
+                    if settings.base == ControlKind::LoadPoint =>
+                {
                     if hysteresis && st.lam < lam0 {
                         hysteresis = false;
                     }
@@ -904,19 +1084,25 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
                     if rising >= 3 {
                         current = settings.base;
                         hysteresis = true;
-                        dtau = positive(last_incr[if current == ControlKind::Cmod { 1 } else { 0 }], max_disp_step(current, st.model) * 0.02);
+                        dtau = positive(
+                            last_incr[if current == ControlKind::Cmod { 1 } else { 0 }],
+                            max_disp_step(current, st.model) * 0.02,
+                        );
                     }
                 }
                 _ => {}
             }
         }
         let cap = match current {
-            ControlKind::LoadPoint | ControlKind::Cmod => max_disp_step(current, st.model).max(f64::MIN_POSITIVE),
+            ControlKind::LoadPoint | ControlKind::Cmod => {
+                max_disp_step(current, st.model).max(f64::MIN_POSITIVE)
+            }
             ControlKind::Dissipation => 50.0 * mean_g,
             ControlKind::Local => f64::INFINITY,
         };
         dtau = dtau.min(cap);
-        if let (Some(c), ControlKind::LoadPoint | ControlKind::Cmod) = (settings.step_cap, current) {
+        if let (Some(c), ControlKind::LoadPoint | ControlKind::Cmod) = (settings.step_cap, current)
+        {
             dtau = dtau.min(c);
         }
         // stop criteria
@@ -925,7 +1111,8 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
             stop_reason = format!("deflection reached {:.4} mm", settings.max_deflection);
             break;
         }
-        if st.peak > 0.0 && st.lam < settings.min_load_fraction * st.peak && defl > deflection_peak {
+        if st.peak > 0.0 && st.lam < settings.min_load_fraction * st.peak && defl > deflection_peak
+        {
             completed = true;
             stop_reason = format!("load fell below {} of the peak", settings.min_load_fraction);
             break;
@@ -937,7 +1124,11 @@ pub fn run(model: &mut Model, settings: &Settings, obs: &mut dyn Observer) -> Re
         u: st.u.clone(),
         load: st.lam,
         completed,
-        stop_reason: if failure.is_some() { "solver failure".into() } else { stop_reason },
+        stop_reason: if failure.is_some() {
+            "solver failure".into()
+        } else {
+            stop_reason
+        },
         failure,
         timings: st.timings,
         factorizations,
@@ -1023,7 +1214,14 @@ fn counts(model: &Model) -> (usize, usize, usize) {
     (d, b, y)
 }
 
-fn no_convergence(step: usize, lam0: f64, st: &State, u0: &[f64], reason: &str, tried: &[ControlKind]) -> SolverError {
+fn no_convergence(
+    step: usize,
+    lam0: f64,
+    st: &State,
+    u0: &[f64],
+    reason: &str,
+    tried: &[ControlKind],
+) -> SolverError {
     let names: Vec<&str> = tried.iter().map(|k| k.name()).collect();
     SolverError::NoConvergence {
         step,

@@ -17,7 +17,11 @@ impl Joint {
     pub fn new(axis_a: [f64; 2], l_a: f64, axis_b: [f64; 2], l_b: f64) -> Self {
         let m = [axis_a[0] + axis_b[0], axis_a[1] + axis_b[1]];
         let len = m[0].hypot(m[1]);
-        Joint { a: [m[0] / len, m[1] / len], l_a, l_b }
+        Joint {
+            a: [m[0] / len, m[1] / len],
+            l_a,
+            l_b,
+        }
     }
 
     /// Joint length L = ℓ_A + ℓ_B (Eq. 13).
@@ -41,7 +45,11 @@ impl Joint {
     /// Joint stiffnesses `k_a = E A/L`, `k_t = 12 E I/L³`, `k_θ = E I/L` (Eq. 13).
     pub fn stiffness(&self, e: f64, area: f64, inertia: f64) -> [f64; 3] {
         let l = self.length();
-        [e * area / l, 12.0 * e * inertia / l.powi(3), e * inertia / l]
+        [
+            e * area / l,
+            12.0 * e * inertia / l.powi(3),
+            e * inertia / l,
+        ]
     }
 }
 

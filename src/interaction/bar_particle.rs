@@ -20,7 +20,11 @@ impl Interface {
     pub fn new(xa: [f64; 2], a: [f64; 2], xb: [f64; 2]) -> Self {
         let t = [-a[1], a[0]];
         let r = [xb[0] - xa[0], xb[1] - xa[1]];
-        Interface { a, d_a: r[0] * a[0] + r[1] * a[1], d_b: r[0] * t[0] + r[1] * t[1] }
+        Interface {
+            a,
+            d_a: r[0] * a[0] + r[1] * a[1],
+            d_b: r[0] * t[0] + r[1] * t[1],
+        }
     }
 
     /// `B_a = [−a, 0, a, d_B]`, `B_t = [−t, −d_A, t, 0]`, `B_θ = [0, 0, −1, 0, 0, 1]`.

@@ -125,7 +125,9 @@ impl Interaction {
     pub fn evaluate(&mut self, d: &[f64; 6], lock: bool) -> &Response {
         let rel = self.kin.relative(d);
         let d_min = if lock { self.damage_lock } else { 0.0 };
-        let (r, t) = self.law.respond_with(&self.committed, rel, d_min, self.frozen);
+        let (r, t) = self
+            .law
+            .respond_with(&self.committed, rel, d_min, self.frozen);
         if lock {
             self.damage_lock = self.damage_lock.max(t.damage);
         }
@@ -157,7 +159,9 @@ impl Interaction {
     /// on a loading envelope but gives a spurious dissipation where a crack closes (the secant
     /// changes at the closure kink), which dissipation control then "follows" into compression.
     pub fn step_dissipation(&self, rel: crate::law::Rel) -> f64 {
-        let (_, t) = self.law.respond_with(&self.committed, rel, self.damage_lock, self.frozen);
+        let (_, t) = self
+            .law
+            .respond_with(&self.committed, rel, self.damage_lock, self.frozen);
         t.dissipated() - self.committed.dissipated()
     }
 
@@ -171,7 +175,11 @@ impl Interaction {
     pub fn secant_matrix(&self, floor: f64) -> Matrix6 {
         let e = self.law.elastic_stiffness();
         let s = self.response.secant;
-        let k = [s[0].max(floor * e[0]), s[1].max(floor * e[1]), s[2].max(floor * e[2])];
+        let k = [
+            s[0].max(floor * e[0]),
+            s[1].max(floor * e[1]),
+            s[2].max(floor * e[2]),
+        ];
         self.kin.stiffness(&k)
     }
 }
@@ -196,16 +204,25 @@ pub(crate) mod testing {
     pub fn check_rigid_and_symmetric(kin: &Kinematics, k: [f64; 3], xa: [f64; 2], xb: [f64; 2]) {
         let m = kin.stiffness(&k);
         let scale = m.abs().max();
-        assert!((m - m.transpose()).abs().max() <= 1e-14 * scale, "not symmetric");
+        assert!(
+            (m - m.transpose()).abs().max() <= 1e-14 * scale,
+            "not symmetric"
+        );
         for p in [[0.0, 0.0], [13.7, -4.2], [-250.0, 80.0]] {
             for mode in rigid_modes(xa, xb, p) {
                 let rel = kin.relative(&mode);
                 let lever = 1.0 + p[0].abs() + p[1].abs();
                 for r in rel {
-                    assert!(r.abs() < 1e-12 * lever, "rigid motion strains the contact: {rel:?}");
+                    assert!(
+                        r.abs() < 1e-12 * lever,
+                        "rigid motion strains the contact: {rel:?}"
+                    );
                 }
                 let f = m * nalgebra::SVector::<f64, 6>::from_row_slice(&mode);
-                assert!(f.abs().max() <= 1e-12 * scale * lever, "rigid motion gives force {f:?}");
+                assert!(
+                    f.abs().max() <= 1e-12 * scale * lever,
+                    "rigid motion gives force {f:?}"
+                );
             }
         }
     }

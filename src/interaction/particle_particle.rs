@@ -20,7 +20,12 @@ impl DiscPair {
         let (dx, dy) = (xb[0] - xa[0], xb[1] - xa[1]);
         let l = dx.hypot(dy);
         let g = l - ra - rb;
-        DiscPair { n: [dx / l, dy / l], l, d_a: ra + 0.5 * g, d_b: rb + 0.5 * g }
+        DiscPair {
+            n: [dx / l, dy / l],
+            l,
+            d_a: ra + 0.5 * g,
+            d_b: rb + 0.5 * g,
+        }
     }
 
     /// `B_n = [−n_x, −n_y, 0, n_x, n_y, 0]`, `B_s = [n_y, −n_x, −d_A, −n_y, n_x, −d_B]`.

@@ -41,7 +41,11 @@ impl ElastoPlastic {
             force,
             secant: self.k,
             stored,
-            status: Status { damaging: false, slipping: flowing, open: false },
+            status: Status {
+                damaging: false,
+                slipping: flowing,
+                open: false,
+            },
         };
         (r, with_state(new, rel, force))
     }
@@ -64,7 +68,10 @@ mod tests {
         let a_s = 2.0 * std::f64::consts::PI * 16.0;
         let ny = 441.0 * a_s;
         let ka = 200_000.0 * a_s / 5.0;
-        let law = ElastoPlastic { k: [ka, 1.0, 1.0], f_max: ny };
+        let law = ElastoPlastic {
+            k: [ka, 1.0, 1.0],
+            f_max: ny,
+        };
         let uy = ny / ka;
         let (r, h) = law.respond(&History::default(), [3.0 * uy, 0.0, 0.0]);
         assert_relative_eq!(r.force[0], ny, max_relative = 1e-12);
@@ -80,7 +87,10 @@ mod tests {
     #[test]
     fn bond_plateau() {
         let f_max = 2.5 * 91.2f64.sqrt() * std::f64::consts::PI * 8.0 * 2.0 * 4.0;
-        let law = ElastoPlastic { k: [4.0e3, 4.0e6, 1.0e7], f_max };
+        let law = ElastoPlastic {
+            k: [4.0e3, 4.0e6, 1.0e7],
+            f_max,
+        };
         let (r, _) = law.respond(&History::default(), [10.0, 0.0, 0.0]);
         assert_relative_eq!(r.force[0], f_max, max_relative = 1e-12);
         let (r, _) = law.respond(&History::default(), [-10.0, 0.0, 0.0]);

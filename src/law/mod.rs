@@ -101,7 +101,13 @@ impl Law {
 
     /// As [`Law::respond_locked`]; with `frozen` the damage may not grow at all (the contact is
     /// held on its secant: used to select the localized branch, see `implicit::path`).
-    pub fn respond_with(&self, h: &History, rel: Rel, d_min: f64, frozen: bool) -> (Response, History) {
+    pub fn respond_with(
+        &self,
+        h: &History,
+        rel: Rel,
+        d_min: f64,
+        frozen: bool,
+    ) -> (Response, History) {
         match self {
             Law::MohrCoulomb(l) => l.respond_full(h, rel, d_min, frozen),
             Law::ElastoPlastic(l) => l.respond(h, rel),
@@ -123,7 +129,11 @@ impl Law {
         match self {
             Law::MohrCoulomb(l) => [l.un(), l.us(), 1.0],
             Law::ElastoPlastic(l) => {
-                let a = if l.f_max.is_finite() { l.f_max / l.k[0] } else { 1.0 };
+                let a = if l.f_max.is_finite() {
+                    l.f_max / l.k[0]
+                } else {
+                    1.0
+                };
                 [a, a, a]
             }
             Law::Elastic(_) => [1.0; 3],

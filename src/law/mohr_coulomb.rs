@@ -49,8 +49,14 @@ impl MohrCoulomb {
         MohrCoulomb {
             kn: e1 * h * t / l,
             ks: e2 * h * t / l,
-            tension: Softening { s0: sigma_t_mpa * width, g: gf_n_per_mm * width },
-            shear: Softening { s0: cohesion_mpa * width, g: gs_n_per_mm * width },
+            tension: Softening {
+                s0: sigma_t_mpa * width,
+                g: gf_n_per_mm * width,
+            },
+            shear: Softening {
+                s0: cohesion_mpa * width,
+                g: gs_n_per_mm * width,
+            },
             mu,
         }
     }
@@ -77,7 +83,13 @@ impl MohrCoulomb {
 
     /// The full law: damage at least `d_min`; with `frozen` the envelopes do not advance (κ and D
     /// stay at their converged values; friction still slides).
-    pub fn respond_full(&self, h: &History, rel: Rel, d_min: f64, frozen: bool) -> (Response, History) {
+    pub fn respond_full(
+        &self,
+        h: &History,
+        rel: Rel,
+        d_min: f64,
+        frozen: bool,
+    ) -> (Response, History) {
         let (dn, ds) = (rel[0], rel[1]);
         let (kn, ks, mu) = (self.kn, self.ks, self.mu);
         // 1. compression carried
@@ -87,12 +99,20 @@ impl MohrCoulomb {
         let d1 = self.tension.damage(kn, kappa_n);
         // 3. shear damage with Mohr–Coulomb onset
         let e_s = (ds.abs() - mu * n_comp / ks).max(0.0);
-        let kappa_s = if frozen { h.kappa_s } else { h.kappa_s.max(e_s) };
+        let kappa_s = if frozen {
+            h.kappa_s
+        } else {
+            h.kappa_s.max(e_s)
+        };
         let d2 = self.shear.damage(ks, kappa_s);
         // 4. one damage, never decreasing
         let d = h.damage.max(d1).max(d2).max(d_min);
         // 5. normal force: cracks close, compression never damages
-        let f_n = if dn > 0.0 { (1.0 - d) * kn * dn } else { kn * dn };
+        let f_n = if dn > 0.0 {
+            (1.0 - d) * kn * dn
+        } else {
+            kn * dn
+        };
         // 6. friction slip returned radially from the converged slip
         let limit = mu * n_comp;
         let trial = ks * (ds - h.slip);
@@ -122,18 +142,31 @@ impl MohrCoulomb {
         let shear_mid = 0.5
             * (0.5 * ks * (h.rel[1].powi(2) - (h.rel[1] - h.slip).powi(2))
                 + 0.5 * ks * (ds * ds - (ds - slip).powi(2)));
-        let normal_mid = 0.5 * (0.5 * kn * h.rel[0].max(0.0).powi(2) + 0.5 * kn * dn.max(0.0).powi(2));
+        let normal_mid =
+            0.5 * (0.5 * kn * h.rel[0].max(0.0).powi(2) + 0.5 * kn * dn.max(0.0).powi(2));
         let damage_work = if dd <= 0.0 {
             0.0
         } else if d == d1 && h.damage <= self.tension.damage(kn, h.kappa_n) {
-            self.tension.dissipated(kn, kappa_n) - self.tension.dissipated(kn, h.kappa_n) + dd * shear_mid
-        } else if d == d2 && n_comp == 0.0 && h.slip == 0.0 && h.damage <= self.shear.damage(ks, h.kappa_s) {
-            self.shear.dissipated(ks, kappa_s) - self.shear.dissipated(ks, h.kappa_s) + dd * normal_mid
+            self.tension.dissipated(kn, kappa_n) - self.tension.dissipated(kn, h.kappa_n)
+                + dd * shear_mid
+        } else if d == d2
+            && n_comp == 0.0
+            && h.slip == 0.0
+            && h.damage <= self.shear.damage(ks, h.kappa_s)
+        {
+            self.shear.dissipated(ks, kappa_s) - self.shear.dissipated(ks, h.kappa_s)
+                + dd * normal_mid
         } else {
             dd * y_mid
         };
         let friction_work = limit * (slip - h.slip).abs() * if n_comp > 0.0 { d } else { 0.0 };
-        let stored = 0.5 * kn * if dn > 0.0 { (1.0 - d) * dn * dn } else { dn * dn }
+        let stored = 0.5
+            * kn
+            * if dn > 0.0 {
+                (1.0 - d) * dn * dn
+            } else {
+                dn * dn
+            }
             + 0.5 * (1.0 - d) * ks * ds * ds
             + 0.5 * d * ks * (ds - slip).powi(2);
         let secant_n = if dn > 0.0 { (1.0 - d) * kn } else { kn };
@@ -153,7 +186,11 @@ impl MohrCoulomb {
             force,
             secant: [secant_n, secant_s, 0.0],
             stored,
-            status: Status { damaging: dd > 0.0, slipping: sliding, open: dn > 0.0 },
+            status: Status {
+                damaging: dd > 0.0,
+                slipping: sliding,
+                open: dn > 0.0,
+            },
         };
         (response, with_state(new, rel, force))
     }
@@ -166,7 +203,9 @@ mod tests {
 
     /// Table 1 micro-properties, two 4 mm fillers touching, t = 150 mm.
     fn table1_pair() -> MohrCoulomb {
-        MohrCoulomb::for_discs(2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75)
+        MohrCoulomb::for_discs(
+            2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
+        )
     }
 
     /// Work of a monotonic path, trapezoidal, in `n` steps, of component `c`, with the other
@@ -231,7 +270,11 @@ mod tests {
         assert!(d > 0.0 && d < 1.0);
         for f in [0.75, 0.5, 0.25, 0.0] {
             let (r, h2) = l.respond(&h, [f * peak, 0.0, 0.0]);
-            assert_relative_eq!(r.force[0], (1.0 - d) * l.kn * f * peak, max_relative = 1e-12);
+            assert_relative_eq!(
+                r.force[0],
+                (1.0 - d) * l.kn * f * peak,
+                max_relative = 1e-12
+            );
             assert_eq!(h2.damage, d, "damage unchanged on unloading");
             assert!(!r.status.damaging);
         }
@@ -277,6 +320,10 @@ mod tests {
         let (_, h) = l.respond(&History::default(), [dn, far, 0.0]);
         let before = h.dissipated_friction;
         let (_, h2) = l.respond(&h, [dn, far + 0.01, 0.0]);
-        assert_relative_eq!(h2.dissipated_friction - before, l.mu * n * 0.01, max_relative = 1e-9);
+        assert_relative_eq!(
+            h2.dissipated_friction - before,
+            l.mu * n * 0.01,
+            max_relative = 1e-9
+        );
     }
 }

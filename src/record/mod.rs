@@ -49,7 +49,9 @@ impl CurveWriter {
     /// Create (truncate) the file and write the header.
     pub fn create(path: &Path) -> std::io::Result<CurveWriter> {
         let f = File::create(path)?;
-        let w = csv::WriterBuilder::new().has_headers(true).from_writer(BufWriter::new(f));
+        let w = csv::WriterBuilder::new()
+            .has_headers(true)
+            .from_writer(BufWriter::new(f));
         Ok(CurveWriter { w })
     }
 
@@ -98,7 +100,10 @@ impl Summary {
     pub fn fill_from_records(&mut self, records: &[StepRecord]) {
         self.steps = records.len();
         self.iterations = records.iter().map(|r| r.iterations).sum();
-        if let Some(p) = records.iter().max_by(|a, b| a.load_kn.total_cmp(&b.load_kn)) {
+        if let Some(p) = records
+            .iter()
+            .max_by(|a, b| a.load_kn.total_cmp(&b.load_kn))
+        {
             self.peak_load_kn = p.load_kn;
             self.deflection_at_peak_mm = p.deflection_mm;
         }
@@ -109,7 +114,10 @@ impl Summary {
             self.dissipated_j = last.dissipated_j;
             self.factorizations = last.factorizations;
         }
-        self.max_abs_energy_error = records.iter().map(|r| r.energy_error.abs()).fold(0.0, f64::max);
+        self.max_abs_energy_error = records
+            .iter()
+            .map(|r| r.energy_error.abs())
+            .fold(0.0, f64::max);
         self.snap_back_steps = records.iter().filter(|r| r.snap_back == 1).count();
         self.loose_steps = records.iter().filter(|r| r.loose == 1).count();
         self.rcdem_version = env!("CARGO_PKG_VERSION").to_string();

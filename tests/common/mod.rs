@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use rcdem::interaction::{particle_particle::DiscPair, Interaction, Kind};
-use rcdem::law::{ElastoPlastic, Elastic, Law, MohrCoulomb, Softening};
+use rcdem::law::{Elastic, ElastoPlastic, Law, MohrCoulomb, Softening};
 use rcdem::model::{Body, BodyKind, Model};
 
 pub const R: f64 = 2.0;
@@ -14,11 +14,22 @@ pub const G: f64 = 10.2;
 /// A softening contact law of strength `s0` (shear made strong so that only tension acts).
 pub fn tension_law(s0: f64, g: f64) -> Law {
     let strong = Softening { s0: 1e12, g: 1e12 };
-    Law::MohrCoulomb(MohrCoulomb { kn: K, ks: K, tension: Softening { s0, g }, shear: strong, mu: 0.0 })
+    Law::MohrCoulomb(MohrCoulomb {
+        kn: K,
+        ks: K,
+        tension: Softening { s0, g },
+        shear: strong,
+        mu: 0.0,
+    })
 }
 
 fn disc(k: usize) -> Body {
-    Body { kind: BodyKind::Filler, x: [2.0 * R * k as f64, 0.0], size: R, axis: [1.0, 0.0] }
+    Body {
+        kind: BodyKind::Filler,
+        x: [2.0 * R * k as f64, 0.0],
+        size: R,
+        axis: [1.0, 0.0],
+    }
 }
 
 fn contact(a: usize, b: usize, law: Law) -> Interaction {
@@ -41,7 +52,10 @@ pub fn chain(n: usize, weak: usize, bar: Option<(f64, f64)>) -> Model {
         .collect();
     if let Some((bar_k, bar_fy)) = bar {
         let pair = DiscPair::new(disc(0).x, R, disc(n).x, R);
-        let law = Law::ElastoPlastic(ElastoPlastic { k: [bar_k, 0.0, 0.0], f_max: bar_fy });
+        let law = Law::ElastoPlastic(ElastoPlastic {
+            k: [bar_k, 0.0, 0.0],
+            f_max: bar_fy,
+        });
         inter.push(Interaction::new(Kind::BarBar, 0, n, pair.kinematics(), law));
     }
     let load = [(n, 0, 1.0)];
@@ -77,7 +91,19 @@ pub fn softening_opening(s0: f64, g: f64, p: f64) -> f64 {
 pub fn shear_patch(n: f64) -> Model {
     let bodies: Vec<Body> = (0..2).map(disc).collect();
     let fixed = vec![[true; 3], [false, false, true]];
-    let law = MohrCoulomb::for_discs(R, R, 2.0 * R, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75);
+    let law = MohrCoulomb::for_discs(
+        R,
+        R,
+        2.0 * R,
+        150.0,
+        26_800.0,
+        0.25,
+        5.5,
+        70.0,
+        0.2,
+        0.016,
+        0.75,
+    );
     let inter = vec![contact(0, 1, Law::MohrCoulomb(law))];
     let load = [(1, 1, 1.0)];
     let mut m = Model::from_parts(bodies, &fixed, inter, &load, &load, None, 150.0).unwrap();
@@ -87,5 +113,17 @@ pub fn shear_patch(n: f64) -> Model {
 
 /// The Table 1 law of `shear_patch`.
 pub fn patch_law() -> MohrCoulomb {
-    MohrCoulomb::for_discs(R, R, 2.0 * R, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75)
+    MohrCoulomb::for_discs(
+        R,
+        R,
+        2.0 * R,
+        150.0,
+        26_800.0,
+        0.25,
+        5.5,
+        70.0,
+        0.2,
+        0.016,
+        0.75,
+    )
 }
