@@ -77,33 +77,9 @@ fn energy_balance_every_step_and_single_valued_load_cmod() {
     assert!(last.dissipated_j > 0.0);
 }
 
-#[test]
-fn half_the_step_size_gives_the_same_curve() {
-    let a = solve(Control::Auto, Some(4e-4));
-    let b = solve(Control::Auto, Some(2e-4));
-    let (pa, pb) = (peak(&a.records), peak(&b.records));
-    assert!((pa - pb).abs() < 0.02 * pa, "peaks {pa} vs {pb}");
-    let end = a
-        .records
-        .last()
-        .unwrap()
-        .cmod_mm
-        .min(b.records.last().unwrap().cmod_mm);
-    for k in 1..20 {
-        let c = end * k as f64 / 20.0;
-        let (la, lb) = (
-            load_at_cmod(&a.records, c).unwrap(),
-            load_at_cmod(&b.records, c).unwrap(),
-        );
-        assert!((la - lb).abs() < 0.03 * pa, "CMOD {c}: {la} vs {lb}");
-    }
-}
-
-#[test]
-fn cmod_based_and_dissipation_control_give_the_same_curve() {
-    let a = solve(Control::Auto, None);
-    let b = solve(Control::Dissipation, None);
-    assert!(b.records.iter().any(|r| r.control == "dissipation"));
+/// Two runs follow the same curve: peaks within 2 % and loads at equal CMOD within `tol` of the
+/// peak at 19 points (at least 10 of which both curves reach).
+fn assert_same_curve(a: &Outcome, b: &Outcome, tol: f64) {
     let (pa, pb) = (peak(&a.records), peak(&b.records));
     assert!((pa - pb).abs() < 0.02 * pa, "peaks {pa} vs {pb}");
     let end = a
@@ -116,11 +92,26 @@ fn cmod_based_and_dissipation_control_give_the_same_curve() {
     for k in 1..20 {
         let c = end * k as f64 / 20.0;
         if let (Some(la), Some(lb)) = (load_at_cmod(&a.records, c), load_at_cmod(&b.records, c)) {
-            assert!((la - lb).abs() < 0.05 * pa, "CMOD {c}: {la} vs {lb}");
+            assert!((la - lb).abs() < tol * pa, "CMOD {c}: {la} vs {lb}");
             compared += 1;
         }
     }
     assert!(compared >= 10, "only {compared} points compared");
+}
+
+#[test]
+fn half_the_step_size_gives_the_same_curve() {
+    let a = solve(Control::Auto, Some(4e-4));
+    let b = solve(Control::Auto, Some(2e-4));
+    assert_same_curve(&a, &b, 0.03);
+}
+
+#[test]
+fn cmod_based_and_dissipation_control_give_the_same_curve() {
+    let a = solve(Control::Auto, None);
+    let b = solve(Control::Dissipation, None);
+    assert!(b.records.iter().any(|r| r.control == "dissipation"));
+    assert_same_curve(&a, &b, 0.05);
 }
 
 #[test]

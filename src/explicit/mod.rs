@@ -63,7 +63,6 @@ pub use masses::MassScaling;
 
 use crate::error::SolverError;
 use crate::implicit::path::{Observer, Outcome, Timings};
-use crate::law::Law;
 use crate::model::Model;
 use crate::record::StepRecord;
 use crate::scenario::Scenario;
@@ -224,19 +223,7 @@ pub fn run(
 
 /// A contact-force scale: a thousandth of the mean tensile strength (as the implicit solver).
 fn force_scale(model: &Model) -> f64 {
-    let s: Vec<f64> = model
-        .interactions
-        .iter()
-        .filter_map(|i| match &i.law {
-            Law::MohrCoulomb(l) => Some(l.tension.s0),
-            _ => None,
-        })
-        .collect();
-    if s.is_empty() {
-        1e-3
-    } else {
-        1e-3 * s.iter().sum::<f64>() / s.len() as f64
-    }
+    1e-3 * model.mean_contact_strength().unwrap_or(1.0)
 }
 
 /// As [`run`], also returning the [`Report`]. Timings: `laws` = law evaluations, `solve` =

@@ -201,6 +201,14 @@ impl<'a> State<'a> {
         ev
     }
 
+    /// Evaluate the laws at the current iterate `self.u`.
+    fn evaluate_current(&mut self, lock: bool) -> crate::model::Evaluation {
+        let u = std::mem::take(&mut self.u);
+        let ev = self.evaluate(&u, lock);
+        self.u = u;
+        ev
+    }
+
     fn factor_current(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
         self.system.assemble(self.model, 1e-6);
@@ -273,9 +281,7 @@ impl<'a> State<'a> {
         let mut x = vec![0.0; n + 1];
         let mut f = vec![0.0; n + 1];
         for it in 0..=self.s.max_iterations {
-            let u = std::mem::take(&mut self.u);
-            let ev = self.evaluate(&u, lock);
-            self.u = u;
+            let ev = self.evaluate_current(lock);
             for e in 0..n {
                 self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
             }
@@ -388,9 +394,7 @@ impl<'a> State<'a> {
         if best_res <= LOOSE_FACTOR * self.s.tolerance {
             self.u.copy_from_slice(&best_u);
             self.lam = best_lam;
-            let u = std::mem::take(&mut self.u);
-            self.evaluate(&u, lock);
-            self.u = u;
+            self.evaluate_current(lock);
             return Ok(Converged {
                 iterations: best_it,
                 residual: best_res,
@@ -407,9 +411,7 @@ impl<'a> State<'a> {
     /// the unlocked laws too (the lock may not leave damage that the final displacements do not
     /// produce): re-evaluated without the lock, the residual must stay within the loose bound.
     fn unlocked_equilibrium(&mut self, c: Converged) -> Result<Converged, StepFailure> {
-        let u = std::mem::take(&mut self.u);
-        self.evaluate(&u, false);
-        self.u = u;
+        self.evaluate_current(false);
         for e in 0..self.n {
             self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
         }
@@ -493,9 +495,7 @@ impl<'a> State<'a> {
             self.model.rollback();
             self.u.copy_from_slice(&u_sol);
             self.lam = lam_sol;
-            let u = std::mem::take(&mut self.u);
-            self.evaluate(&u, false);
-            self.u = u;
+            self.evaluate_current(false);
         } else if self.trace_iterations || std::env::var_os("RCDEM_TRACE").is_some() {
             eprintln!(
                 "step {step}: localized on interaction {leader}, {} competing contacts unload",
@@ -509,9 +509,7 @@ impl<'a> State<'a> {
     fn settle_dead_load(&mut self) -> Result<(), SolverError> {
         let n = self.n;
         for it in 0..self.s.max_iterations {
-            let u = std::mem::take(&mut self.u);
-            self.evaluate(&u, false);
-            self.u = u;
+            self.evaluate_current(false);
             for e in 0..n {
                 self.r[e] = self.model.dead_load[e] - self.f_int[e];
             }
@@ -719,36 +717,8 @@ pub fn run(
         size,
     };
     // force scale: a thousandth of the mean contact strength
-    let strengths: Vec<f64> = st
-        .model
-        .interactions
-        .iter()
-        .filter_map(|i| match &i.law {
-            Law::MohrCoulomb(l) => Some(l.tension.s0),
-            _ => None,
-        })
-        .collect();
-    st.f_scale = if strengths.is_empty() {
-        1e-3
-    } else {
-        1e-3 * strengths.iter().sum::<f64>() / strengths.len() as f64
-    };
-    let mean_g = {
-        let g: Vec<f64> = st
-            .model
-            .interactions
-            .iter()
-            .filter_map(|i| match &i.law {
-                Law::MohrCoulomb(l) => Some(l.tension.g),
-                _ => None,
-            })
-            .collect();
-        if g.is_empty() {
-            1.0
-        } else {
-            g.iter().sum::<f64>() / g.len() as f64
-        }
-    };
+    st.f_scale = 1e-3 * st.model.mean_contact_strength().unwrap_or(1.0);
+    let mean_g = st.model.mean_fracture_energy().unwrap_or(1.0);
     // equilibrium under the dead load alone (λ = 0), then the elastic response to f̂
     let zero = vec![0.0; n];
     st.evaluate(&zero, false);

@@ -117,6 +117,27 @@ impl Model {
         [0, 1, 2].map(|k| if e[k] == FIXED { p[k] } else { u[e[k]] })
     }
 
+    /// Mean tensile strength T0 of the particle bonds (N), if there are any.
+    pub fn mean_contact_strength(&self) -> Option<f64> {
+        self.mean_of_bonds(|l| l.tension.s0)
+    }
+
+    /// Mean fracture energy 𝒢_I of the particle bonds (N·mm), if there are any.
+    pub fn mean_fracture_energy(&self) -> Option<f64> {
+        self.mean_of_bonds(|l| l.tension.g)
+    }
+
+    fn mean_of_bonds(&self, f: impl Fn(&crate::law::MohrCoulomb) -> f64) -> Option<f64> {
+        let (mut sum, mut n) = (0.0, 0usize);
+        for i in &self.interactions {
+            if let crate::law::Law::MohrCoulomb(l) = &i.law {
+                sum += f(l);
+                n += 1;
+            }
+        }
+        (n > 0).then(|| sum / n as f64)
+    }
+
     /// Count interactions of a kind.
     pub fn count(&self, kind: Kind) -> usize {
         self.interactions.iter().filter(|i| i.kind == kind).count()
