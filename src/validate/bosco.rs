@@ -1,0 +1,315 @@
+//! Bosco et al. (1990) three-point bending, paper §3.1 and Table 2: peak loads per seed against
+//! the paper's numerical and experimental values, the stiffer post-cracking response of the
+//! high-stiffness bond (K = 5), and the brittle-to-ductile transition between AE5 and AE8.
+
+use super::cases::{Case, CaseKind, K_LOW};
+use super::check::{aggregate, deviation, Check, Measured, Target, Verdict};
+use super::metrics;
+use super::reference::References;
+use super::runs::SeedRun;
+use super::Why;
+
+/// Section title in the report.
+pub const SECTION: &str = "Bosco et al. (1990) three-point bending — Table 2";
+/// Targets of the brief for K = 0.001: 10 % of the paper's numerical peak, 15 % of the test.
+pub const TOL_NUMERICAL: f64 = 0.10;
+pub const TOL_EXPERIMENT: f64 = 0.15;
+/// Deflection at which the two bond stiffnesses are compared after cracking (mm).
+pub const COMPARE_AT_MM: f64 = 1.0;
+
+/// Whether the paper reports a ductile response for a Table 2 case (§3.1, Fig. 10(f): "the
+/// transition between brittle and plastic response occurs for a reinforcement ratio above 2Φ5").
+pub fn expect_ductile(label: &str) -> bool {
+    matches!(label, "AE8" | "AE10")
+}
+
+/// Elastic mid-span stiffness (N/mm) of a simply supported beam under a central load:
+/// Euler–Bernoulli bending plus Timoshenko shear (κ = 5/6), `E` in MPa, lengths in mm.
+pub fn beam_stiffness(e_mpa: f64, nu: f64, span: f64, depth: f64, thickness: f64) -> f64 {
+    let i = thickness * depth.powi(3) / 12.0;
+    let g = e_mpa / (2.0 * (1.0 + nu));
+    let a_s = 5.0 / 6.0 * thickness * depth;
+    1.0 / (span.powi(3) / (48.0 * e_mpa * i) + span / (4.0 * g * a_s))
+}
+
+/// The peak load (kN) of a run, or why it does not count: a run that stopped while its load was
+/// still rising (without completing) has no peak.
+pub fn peak_of(run: &SeedRun) -> Result<f64, String> {
+    let (p, _) =
+        metrics::peak(&run.records).ok_or_else(|| format!("no steps; {}", run.status()))?;
+    if run.completed() || super::calibration::peak_reached(run) {
+        Ok(p)
+    } else {
+        Err(format!(
+            "the run stopped while the load was still at its maximum so far ({p:.2} kN); {}",
+            run.status()
+        ))
+    }
+}
+
+/// The ductility ratio of a completed run.
+fn ductility_of(run: &SeedRun) -> Result<f64, String> {
+    if !run.completed() {
+        return Err(run.status());
+    }
+    metrics::ductility_ratio(&run.records).ok_or_else(|| "no steps".to_string())
+}
+
+/// Per-seed values of `f` over `runs`.
+fn per_seed(
+    runs: &[&SeedRun],
+    f: impl Fn(&SeedRun) -> Result<f64, String>,
+) -> Vec<(u64, Result<f64, String>)> {
+    runs.iter().map(|r| (r.seed, f(r))).collect()
+}
+
+/// Checks and why-notes of one Bosco case.
+pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>, Vec<Why>) {
+    let CaseKind::Bosco { label, k } = &case.kind else {
+        return (Vec::new(), Vec::new());
+    };
+    let k_name = if *k == K_LOW {
+        "0.001".to_string()
+    } else {
+        format!("{k}")
+    };
+    let name = format!("{label}, K = {k_name}");
+    let commands: Vec<String> = runs.iter().map(|r| r.command.clone()).collect();
+    let mut out = Vec::new();
+    let mut why = Vec::new();
+    let stiffness = stiffness_check(&name, runs, refs, &commands);
+    let row = refs.bosco(label);
+    let (peak, detail) = aggregate(&per_seed(runs, peak_of), "kN", 2);
+    let numerical = row.and_then(|r| {
+        if *k == K_LOW {
+            Some(r.p_num_k0001_kn)
+        } else {
+            r.p_num_k5_kn
+        }
+    });
+    if let Some(p_num) = numerical {
+        let c = Check::new(
+            SECTION,
+            &format!("{name}: peak load vs the paper's model"),
+            "kN",
+            Target::Within {
+                reference: p_num,
+                tolerance: TOL_NUMERICAL,
+            },
+            &format!(
+                "Table 2, P_num(K = {k_name}){}",
+                if *k == K_LOW { "" } else { " (tolerance ours)" }
+            ),
+            peak.clone(),
+        )
+        .with_detail(detail.clone())
+        .with_commands(commands.clone());
+        why.extend(why_peak(&c, runs, &stiffness));
+        out.push(c);
+    }
+    if let (Some(r), true) = (row, *k == K_LOW) {
+        let c = Check::new(
+            SECTION,
+            &format!("{name}: peak load vs the test"),
+            "kN",
+            Target::Within {
+                reference: r.p_exp_kn,
+                tolerance: TOL_EXPERIMENT,
+            },
+            "Table 2, P_exp (Bosco et al. 1990)",
+            peak.clone(),
+        )
+        .with_detail(detail)
+        .with_commands(commands.clone());
+        why.extend(why_peak(&c, runs, &stiffness));
+        out.push(c);
+    }
+    out.push(stiffness);
+    if *k == K_LOW {
+        let ductile = expect_ductile(label);
+        let (m, d) = aggregate(&per_seed(runs, ductility_of), "", 2);
+        let c = Check::new(
+            SECTION,
+            &format!(
+                "{name}: final load / cracking load ({})",
+                if ductile { "ductile" } else { "brittle" }
+            ),
+            "",
+            if ductile {
+                Target::AtLeast(1.0)
+            } else {
+                Target::Below(1.0)
+            },
+            "§3.1, Fig. 10(f): brittle up to 2Φ5, ductile above",
+            m,
+        )
+        .with_detail(d)
+        .with_commands(commands);
+        if !matches!(c.verdict, Verdict::Pass) {
+            why.push(Why::new(
+                &c,
+                &format!(
+                    "{}. Cracking load = the running maximum when the load first drops {:.0} % below it; a brittle beam \
+                     never recovers it, a ductile one carries it to the maximum deflection once the bar takes the \
+                     tension.",
+                    match &c.verdict {
+                        Verdict::NoData(r) => format!("The response was not followed to the end: {r}"),
+                        _ => "The steel did not reproduce the paper's response class".to_string(),
+                    },
+                    100.0 * metrics::CRACKING_DROP
+                ),
+            ));
+        }
+        out.push(c);
+    }
+    (out, why)
+}
+
+/// Initial stiffness of the runs against beam theory with the Table 1(b) modulus (information).
+fn stiffness_check(name: &str, runs: &[&SeedRun], refs: &References, commands: &[String]) -> Check {
+    let k: Vec<(u64, Result<f64, String>)> = per_seed(runs, |r| {
+        let first = r
+            .records
+            .iter()
+            .find(|x| x.deflection_mm > 0.0)
+            .ok_or_else(|| r.status())?;
+        Ok(first.load_kn / first.deflection_mm)
+    });
+    let (m, mut d) = aggregate(&k, "kN/mm", 1);
+    let e = super::reference::macro_value(&refs.table1b, "E");
+    let nu = super::reference::macro_value(&refs.table1b, "nu");
+    let geom = runs.iter().find_map(|r| r.scenario.as_ref()).and_then(|s| {
+        Some((
+            s.loading.span_mm?,
+            s.specimen.depth_mm,
+            s.specimen.thickness_mm,
+        ))
+    });
+    let mut source = "beam theory".to_string();
+    if let (Some(e), Some(nu), Some((span, h, t))) = (e, nu, geom) {
+        let kb = beam_stiffness(e * 1e3, nu, span, h, t) / 1e3;
+        source = format!("beam theory with Table 1(b) E, ν: {kb:.1} kN/mm");
+        if let Some(v) = m.value() {
+            d.push_str(&format!(
+                "; {:+.0} % of beam theory",
+                100.0 * deviation(v, kb)
+            ));
+        }
+    }
+    Check::new(
+        SECTION,
+        &format!("{name}: initial stiffness"),
+        "kN/mm",
+        Target::Info,
+        &source,
+        m,
+    )
+    .with_detail(d)
+    .with_commands(commands.to_vec())
+}
+
+/// Why a peak is missing or missed.
+fn why_peak(c: &Check, runs: &[&SeedRun], stiffness: &Check) -> Option<Why> {
+    match &c.verdict {
+        Verdict::NoData(r) => Some(Why::new(
+            c,
+            &format!("The solver did not follow the response through its peak: {r}."),
+        )),
+        Verdict::Miss => {
+            let m = c.measured.value()?;
+            let Target::Within { reference, .. } = c.target else {
+                return None;
+            };
+            let incomplete: Vec<String> = runs
+                .iter()
+                .filter(|r| !r.completed())
+                .map(|r| format!("seed {}: {}", r.seed, r.status()))
+                .collect();
+            Some(Why::new(
+                c,
+                &format!(
+                    "The mean peak is {:+.1} % off. {} Initial stiffness {} ({}). The cracking peak is set by the \
+                     contact strengths and the network (compare the calibration σ_t); the reinforced peaks add the bar \
+                     yield force and the bond stiffness K through the lever arm.",
+                    100.0 * deviation(m, reference),
+                    if incomplete.is_empty() {
+                        "All runs completed.".to_string()
+                    } else {
+                        format!("Runs not completed: {}.", incomplete.join("; "))
+                    },
+                    stiffness.measured.value().map(|v| format!("{v:.1} kN/mm")).unwrap_or_else(|| "n/a".into()),
+                    stiffness.detail
+                ),
+            ))
+        }
+        _ => None,
+    }
+}
+
+/// K = 5 against K = 0.001 after cracking for one Table 2 label: the mean load at
+/// [`COMPARE_AT_MM`] when every run got there, else the mean work up to the smallest final
+/// deflection of the runs (the two bonds are compared over the same deflection range).
+pub fn bond_comparison(label: &str, low: &[&SeedRun], high: &[&SeedRun]) -> Check {
+    let name = format!("{label}: K = 5 over K = 0.001 after cracking");
+    let commands: Vec<String> = low.iter().chain(high).map(|r| r.command.clone()).collect();
+    let source = "§3.1, Fig. 10: K = 5 gives a stiffer response after cracking";
+    let all: Vec<&&SeedRun> = low.iter().chain(high).collect();
+    if let Some(r) = all.iter().find(|r| r.records.is_empty()) {
+        let m = Measured::Missing(format!(
+            "seed {} of {} has no steps: {}",
+            r.seed,
+            r.case_id,
+            r.status()
+        ));
+        return Check::new(SECTION, &name, "", Target::AtLeast(1.0), source, m)
+            .with_commands(commands);
+    }
+    let reach = all
+        .iter()
+        .map(|r| metrics::max_deflection(&r.records))
+        .fold(f64::INFINITY, f64::min);
+    let cracked = all
+        .iter()
+        .filter_map(|r| metrics::cracking_point(&r.records).or_else(|| metrics::peak(&r.records)))
+        .map(|p| p.1)
+        .fold(0.0, f64::max);
+    let mean = |runs: &[&SeedRun], f: &dyn Fn(&SeedRun) -> Option<f64>| -> Option<f64> {
+        let v: Vec<f64> = runs.iter().filter_map(|r| f(r)).collect();
+        if v.len() == runs.len() && !v.is_empty() {
+            Some(v.iter().sum::<f64>() / v.len() as f64)
+        } else {
+            None
+        }
+    };
+    let (what, lo, hi) = if reach >= COMPARE_AT_MM {
+        let f = |r: &SeedRun| metrics::load_at_deflection(&r.records, COMPARE_AT_MM);
+        (
+            format!("load at δ = {COMPARE_AT_MM} mm"),
+            mean(low, &f),
+            mean(high, &f),
+        )
+    } else {
+        let f = move |r: &SeedRun| metrics::work_up_to(&r.records, reach);
+        (
+            format!("work up to δ = {reach:.3} mm (the smallest final deflection)"),
+            mean(low, &f),
+            mean(high, &f),
+        )
+    };
+    let m = match (lo, hi) {
+        _ if reach < 1.5 * cracked => Measured::Missing(format!(
+            "the runs end at δ = {reach:.3} mm, too close to the cracking deflection {cracked:.3} mm to compare post-cracking responses"
+        )),
+        (Some(l), Some(h)) if l > 0.0 => Measured::Value(h / l),
+        _ => Measured::Missing(format!("{what} not available for every run")),
+    };
+    let detail = match (lo, hi) {
+        (Some(l), Some(h)) => {
+            format!("{what}: K = 0.001 {l:.3}, K = 5 {h:.3} (kN or J, mean over seeds)")
+        }
+        _ => what,
+    };
+    Check::new(SECTION, &name, "", Target::AtLeast(1.0), source, m)
+        .with_detail(detail)
+        .with_commands(commands)
+}

@@ -1,0 +1,419 @@
+//! Calibration blocks (paper §3.1–3.2, Tables 1(b) and 3(b)): macro E and ν from one linear
+//! solve on the packing of each seed ([`super::elastic`]), σ_t and σ_c from the peak loads, G_t
+//! from the energy dissipated by the tension test.
+//!
+//! * `σ = P_max / (b t)`, `G_t = D / (b t)` once the tension test has softened to
+//!   [`SOFTENED_FRACTION`] of its peak.
+
+use super::cases::{BlockTest, Case, CaseKind, Table};
+use super::check::{aggregate, deviation, Check, Target};
+use super::elastic::{linear_macro, LinearMacro};
+use super::reference::{macro_value, References};
+use super::runs::SeedRun;
+use super::Why;
+
+/// Targets of the brief: E within 10 %, σ_t within 15 %.
+pub const TOL_E: f64 = 0.10;
+pub const TOL_SIGMA_T: f64 = 0.15;
+/// Our tolerances for the other macro-properties (the brief sets none).
+pub const TOL_NU: f64 = 0.20;
+pub const TOL_SIGMA_C: f64 = 0.15;
+pub const TOL_G_T: f64 = 0.25;
+/// The tension test has softened when its last load is at most this fraction of the peak.
+pub const SOFTENED_FRACTION: f64 = 0.10;
+/// Mean stress (MPa) of a load (kN) over the loaded face `b · t` (mm²).
+pub fn stress_mpa(load_kn: f64, width_mm: f64, thickness_mm: f64) -> f64 {
+    load_kn * 1e3 / (width_mm * thickness_mm)
+}
+
+/// Modulus (GPa) of a block of height `h` from its stiffness `k` (kN/mm) over the face `b · t`.
+pub fn modulus_gpa(k_kn_per_mm: f64, width_mm: f64, height_mm: f64, thickness_mm: f64) -> f64 {
+    stress_mpa(k_kn_per_mm, width_mm, thickness_mm) * height_mm / 1e3
+}
+
+/// Fracture energy (N/m) of a dissipated energy (J) over the cracked section `b · t` (mm²).
+pub fn fracture_energy_n_per_m(dissipated_j: f64, width_mm: f64, thickness_mm: f64) -> f64 {
+    dissipated_j / (width_mm * thickness_mm * 1e-6)
+}
+
+/// Whether a curve went through its peak: some later record carries less than 99 % of it.
+pub fn peak_reached(run: &SeedRun) -> bool {
+    let Some((p, _)) = super::metrics::peak(&run.records) else {
+        return false;
+    };
+    let k = run.records.iter().position(|r| r.load_kn == p).unwrap_or(0);
+    run.records[k..].iter().any(|r| r.load_kn < 0.99 * p)
+}
+
+/// Geometry `(b, h, t)` of a run's scenario.
+fn geometry(run: &SeedRun) -> Option<(f64, f64, f64)> {
+    run.scenario.as_ref().map(|s| {
+        (
+            s.specimen.length_mm,
+            s.specimen.depth_mm,
+            s.specimen.thickness_mm,
+        )
+    })
+}
+
+/// The peak stress (MPa) of a run, or why there is none.
+fn peak_stress(run: &SeedRun) -> Result<f64, String> {
+    let (b, _, t) = geometry(run).ok_or_else(|| run.status())?;
+    let (p, _) =
+        super::metrics::peak(&run.records).ok_or_else(|| format!("no steps; {}", run.status()))?;
+    if !peak_reached(run) {
+        return Err(format!(
+            "the load never fell after its maximum {p:.2} kN ({})",
+            run.status()
+        ));
+    }
+    Ok(stress_mpa(p, b, t))
+}
+
+/// The tensile fracture energy (N/m) of a run, or why it cannot be measured.
+fn fracture_energy(run: &SeedRun) -> Result<f64, String> {
+    let (b, _, t) = geometry(run).ok_or_else(|| run.status())?;
+    let fraction =
+        super::metrics::final_fraction_of_peak(&run.records).ok_or_else(|| run.status())?;
+    if fraction > SOFTENED_FRACTION {
+        return Err(format!(
+            "not softened: the run ended at {:.0} % of its peak load (softened: ≤ {:.0} %) after {} steps, {}",
+            100.0 * fraction,
+            100.0 * SOFTENED_FRACTION,
+            run.records.len(),
+            run.status()
+        ));
+    }
+    let d = run.records.last().map(|r| r.dissipated_j).unwrap_or(0.0);
+    Ok(fracture_energy_n_per_m(d, b, t))
+}
+
+/// The modulus (GPa) from a run's first step (its initial slope).
+fn slope_modulus(run: &SeedRun) -> Result<f64, String> {
+    let (b, h, t) = geometry(run).ok_or_else(|| run.status())?;
+    let first = run
+        .records
+        .iter()
+        .find(|r| r.deflection_mm.abs() > 0.0)
+        .ok_or_else(|| format!("no steps; {}", run.status()))?;
+    Ok(modulus_gpa(first.load_kn / first.deflection_mm, b, h, t))
+}
+
+/// Checks and why-notes of one calibration case over its seed runs.
+pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>, Vec<Why>) {
+    let CaseKind::Calibration { table, test } = case.kind else {
+        return (Vec::new(), Vec::new());
+    };
+    let rows = refs.macro_table(table);
+    let src = table.macro_label();
+    let section = format!("Calibration — {}", src.trim_end_matches("(b)"));
+    let commands: Vec<String> = runs.iter().map(|r| r.command.clone()).collect();
+    let test_name = match test {
+        BlockTest::Tension => "tension",
+        BlockTest::Compression => "compression",
+    };
+    let mut out = Vec::new();
+    let mut why = Vec::new();
+    // elastic constants: from the tension block for Table 1 (its compression block is the same
+    // packing), from the compression block for Table 3 (the only one)
+    let elastic_here = matches!(
+        (table, test),
+        (Table::One, BlockTest::Tension) | (Table::Three, _)
+    );
+    if elastic_here {
+        let lin: Vec<(u64, Result<LinearMacro, String>)> = runs
+            .iter()
+            .map(|r| {
+                let m = r
+                    .scenario
+                    .as_ref()
+                    .ok_or_else(|| r.status())
+                    .and_then(linear_macro);
+                (r.seed, m)
+            })
+            .collect();
+        let e: Vec<(u64, Result<f64, String>)> = lin
+            .iter()
+            .map(|(s, m)| (*s, m.as_ref().map(|m| m.e_gpa).map_err(Clone::clone)))
+            .collect();
+        let nu: Vec<(u64, Result<f64, String>)> = lin
+            .iter()
+            .map(|(s, m)| (*s, m.as_ref().map(|m| m.nu).map_err(Clone::clone)))
+            .collect();
+        if let Some(e_ref) = macro_value(rows, "E") {
+            let (m, d) = aggregate(&e, "GPa", 2);
+            let c = Check::new(
+                &section,
+                &format!("E, linear solve of the {test_name} block (plate displacement / height)"),
+                "GPa",
+                Target::Within {
+                    reference: e_ref,
+                    tolerance: TOL_E,
+                },
+                src,
+                m,
+            )
+            .with_detail(d)
+            .with_commands(commands.clone());
+            why.extend(why_modulus(&c, e_ref, case, runs));
+            out.push(c);
+        }
+        if let Some(nu_ref) = macro_value(rows, "nu") {
+            let (m, d) = aggregate(&nu, "", 3);
+            let c = Check::new(
+                &section,
+                &format!("ν, linear solve of the {test_name} block (mid-height gauges)"),
+                "",
+                Target::Within {
+                    reference: nu_ref,
+                    tolerance: TOL_NU,
+                },
+                &format!("{src} (tolerance ours)"),
+                m,
+            )
+            .with_detail(d)
+            .with_commands(commands.clone());
+            if matches!(c.verdict, super::check::Verdict::Miss) {
+                why.push(Why::new(
+                    &c,
+                    "ν is an elastic property of the contact network alone (packing and the ratio k_s/k_n of Eqs. 6–7 \
+                     set by ν_c), measured by a linear solve: no solver or softening is involved.",
+                ));
+            }
+            out.push(c);
+        }
+    }
+    // initial slope of the run (cross-check of the linear solve)
+    if let Some(e_ref) = macro_value(rows, "E") {
+        let e: Vec<(u64, Result<f64, String>)> =
+            runs.iter().map(|r| (r.seed, slope_modulus(r))).collect();
+        let (m, d) = aggregate(&e, "GPa", 2);
+        out.push(
+            Check::new(
+                &section,
+                &format!("E, initial slope of the {test_name} run (first step)"),
+                "GPa",
+                Target::Info,
+                &format!("{src}: {e_ref} GPa"),
+                m,
+            )
+            .with_detail(d)
+            .with_commands(commands.clone()),
+        );
+    }
+    // strength
+    let (q, tol, label) = match test {
+        BlockTest::Tension => ("sigma_t", TOL_SIGMA_T, "σ_t = P_max / (b t)"),
+        BlockTest::Compression => ("sigma_c", TOL_SIGMA_C, "σ_c = P_max / (b t)"),
+    };
+    if let Some(s_ref) = macro_value(rows, q) {
+        let s: Vec<(u64, Result<f64, String>)> =
+            runs.iter().map(|r| (r.seed, peak_stress(r))).collect();
+        let (m, d) = aggregate(&s, "MPa", 2);
+        let tsrc = if test == BlockTest::Tension {
+            src.to_string()
+        } else {
+            format!("{src} (tolerance ours)")
+        };
+        let c = Check::new(
+            &section,
+            label,
+            "MPa",
+            Target::Within {
+                reference: s_ref,
+                tolerance: tol,
+            },
+            &tsrc,
+            m,
+        )
+        .with_detail(d)
+        .with_commands(commands.clone());
+        why.extend(why_strength(&c, rows, runs));
+        out.push(c);
+    }
+    // fracture energy of the tension test
+    if test == BlockTest::Tension {
+        if let Some(g_ref) = macro_value(rows, "G_t") {
+            let g: Vec<(u64, Result<f64, String>)> =
+                runs.iter().map(|r| (r.seed, fracture_energy(r))).collect();
+            let (m, d) = aggregate(&g, "N/m", 1);
+            let c = Check::new(
+                &section,
+                "G_t = dissipated energy / (b t)",
+                "N/m",
+                Target::Within {
+                    reference: g_ref,
+                    tolerance: TOL_G_T,
+                },
+                &format!("{src} (tolerance ours)"),
+                m,
+            )
+            .with_detail(d)
+            .with_commands(commands);
+            why.extend(why_fracture_energy(&c, runs));
+            out.push(c);
+        }
+    }
+    (out, why)
+}
+
+/// Why the modulus missed: the elastic network (coordination number, E/E_c of the paper).
+fn why_modulus(c: &Check, e_ref: f64, case: &Case, runs: &[&SeedRun]) -> Option<Why> {
+    if !matches!(c.verdict, super::check::Verdict::Miss) {
+        return None;
+    }
+    let m = c.measured.value()?;
+    let e_c = runs
+        .iter()
+        .find_map(|r| r.scenario.as_ref())
+        .map(|s| s.concrete.e_gpa)?;
+    let coordination: Vec<String> = runs
+        .iter()
+        .filter_map(|r| r.summary.as_ref())
+        .filter(|s| s.particles > 0)
+        .map(|s| format!("{:.2}", 2.0 * s.contacts as f64 / s.particles as f64))
+        .collect();
+    Some(Why::new(
+        c,
+        &format!(
+            "{}: E is {:+.1} % off the paper's. It comes from a linear solve, so it is set by the elastic contact \
+             network alone (packing density and connectivity, contact stiffnesses of Eqs. 6–7, plate ties): \
+             E/E_c = {:.3} here against {:.3} in the paper (E_c = {e_c} GPa); mean coordination number \
+             2·contacts/particles = {} (interior contacts per particle, plates excluded). A stiffness deficit of \
+             the generated network, not of the solver; the paper's micro-properties are not changed to hide it.",
+            case.id,
+            100.0 * deviation(m, e_ref),
+            m / e_c,
+            e_ref / e_c,
+            if coordination.is_empty() { "n/a".to_string() } else { coordination.join(", ") }
+        ),
+    ))
+}
+
+/// Why a strength missed: split the deviation into the run's initial modulus and its peak
+/// strain (σ = E ε at the peak when the response stays near-linear to it).
+fn why_strength(
+    c: &Check,
+    rows: &[super::reference::MacroProperty],
+    runs: &[&SeedRun],
+) -> Option<Why> {
+    match &c.verdict {
+        super::check::Verdict::NoData(reason) => Some(Why::new(
+            c,
+            &format!("The peak was not measured: {reason}."),
+        )),
+        super::check::Verdict::Miss => {
+            let m = c.measured.value()?;
+            let s_ref = match &c.target {
+                Target::Within { reference, .. } => *reference,
+                _ => return None,
+            };
+            let e_ref = macro_value(rows, "E")?;
+            let mean = |v: Vec<f64>| {
+                if v.is_empty() {
+                    None
+                } else {
+                    Some(v.iter().sum::<f64>() / v.len() as f64)
+                }
+            };
+            let eps = mean(
+                runs.iter()
+                    .filter_map(|r| {
+                        let (_, h, _) = geometry(r)?;
+                        super::metrics::peak(&r.records).map(|(_, d)| d / h)
+                    })
+                    .collect(),
+            )?;
+            let e_run = mean(runs.iter().filter_map(|r| slope_modulus(r).ok()).collect())?;
+            let eps_ref = s_ref / (e_ref * 1e3);
+            let nonlinear = m / (e_run * 1e3 * eps);
+            Some(Why::new(
+                c,
+                &format!(
+                    "The strength is {:+.1} % off. It factors as σ = E · ε_peak · f: the initial modulus of \
+                     the run E = {:.2} GPa is {:+.1} % off the paper's (the contact network, see E); the strain at \
+                     the peak (plate displacement / height) {:.3e} is {:+.1} % off the paper's σ/E = {:.3e} (when \
+                     the contacts start to fail: the Mohr–Coulomb criterion with tension cut-off of Fig. 3 and how \
+                     failure spreads before the peak); f = σ/(E ε_peak) = {:.3} is the pre-peak non-linearity.",
+                    100.0 * deviation(m, s_ref),
+                    e_run,
+                    100.0 * deviation(e_run, e_ref),
+                    eps,
+                    100.0 * deviation(eps, eps_ref),
+                    eps_ref,
+                    nonlinear
+                ),
+            ))
+        }
+        _ => None,
+    }
+}
+
+/// Why G_t is missing or missed: the state of the runs that did not soften, and the energy
+/// against the contact fracture energy.
+fn why_fracture_energy(c: &Check, runs: &[&SeedRun]) -> Option<Why> {
+    let unfinished: Vec<String> = runs
+        .iter()
+        .filter(|r| fracture_energy(r).is_err())
+        .filter_map(|r| {
+            let s = r.summary.as_ref()?;
+            let last = r.records.last()?;
+            Some(format!(
+                "seed {}: {} steps ({} snap-back), last step size {:.2e} under {} control, load {:.1} kN \
+                 after a peak of {:.1} kN, dissipated {:.4} J, stop_reason = {}",
+                r.seed,
+                s.steps,
+                s.snap_back_steps,
+                last.step_size,
+                last.control,
+                last.load_kn,
+                s.peak_load_kn,
+                last.dissipated_j,
+                s.stop_reason
+            ))
+        })
+        .collect();
+    let mut text = String::new();
+    if !unfinished.is_empty() {
+        text.push_str(&format!(
+            "The post-peak branch was not completed by the solver for {}, so its dissipated energy is only that \
+             of the first part of the softening and is left out. ",
+            unfinished.join("; ")
+        ));
+    }
+    if let (super::check::Verdict::Miss, Some(g)) = (&c.verdict, c.measured.value()) {
+        let g_ft = runs
+            .iter()
+            .find_map(|r| r.scenario.as_ref())
+            .map(|s| s.concrete.gf_tension_n_per_m)?;
+        let cracked: Vec<String> = runs
+            .iter()
+            .filter(|r| fracture_energy(r).is_ok())
+            .filter_map(|r| {
+                r.records.last().map(|l| {
+                    format!(
+                        "seed {}: {} damaged, {} broken",
+                        r.seed, l.damaged_contacts, l.broken_contacts
+                    )
+                })
+            })
+            .collect();
+        text.push_str(&format!(
+            "G_t = {g:.1} N/m is {:.2} × the contact G_ft = {g_ft} N/m (the paper's G_t is {:.2} ×). The energy \
+             is dissipated by the contacts of the crack ({}); a macro G_t well above G_ft needs many more \
+             contacts to fail or to slip in friction around the crack (a tortuous, branched crack band) than \
+             the single crack of this run.",
+            g / g_ft,
+            match c.target {
+                Target::Within { reference, .. } => reference / g_ft,
+                _ => f64::NAN,
+            },
+            cracked.join("; ")
+        ));
+    }
+    if text.is_empty() {
+        None
+    } else {
+        Some(Why::new(c, text.trim_end()))
+    }
+}

@@ -1,0 +1,163 @@
+//! The validation cases: which scenario file, what it validates, and the quick subset.
+//!
+//! Every case is one scenario of `scenarios/` run unchanged except for its seed; the micro-
+//! properties are the paper's (Tables 1(a) and 3(a)) and are never tuned here.
+
+use std::path::PathBuf;
+
+/// Which calibration table a block test belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Table {
+    /// Table 1: the Bosco concrete, 160 × 160 mm assemblies.
+    One,
+    /// Table 3: the Bažant–Kazemi micro-concrete, 80 × 160 mm assemblies.
+    Three,
+}
+
+impl Table {
+    /// "Table 1(b)" or "Table 3(b)".
+    pub fn macro_label(&self) -> &'static str {
+        match self {
+            Table::One => "Table 1(b)",
+            Table::Three => "Table 3(b)",
+        }
+    }
+}
+
+/// Uniaxial test of a calibration block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BlockTest {
+    Tension,
+    Compression,
+}
+
+/// What a case validates.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CaseKind {
+    /// A calibration block (macro E, ν, strength, fracture energy).
+    Calibration { table: Table, test: BlockTest },
+    /// A Bosco et al. (1990) beam: Table 2 label ("AE4") and the bond factor K.
+    Bosco { label: String, k: f64 },
+    /// A Bažant–Kazemi (1991) beam of effective depth `d_mm`.
+    Shear { d_mm: f64 },
+}
+
+/// One validation case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Folder name under the output directory, e.g. `ae4_k5`.
+    pub id: String,
+    /// Scenario file, relative to the repository root.
+    pub scenario: PathBuf,
+    pub kind: CaseKind,
+}
+
+impl Case {
+    /// A case named `id` for the scenario at `scenario`.
+    pub fn new(id: &str, scenario: &str, kind: CaseKind) -> Case {
+        Case {
+            id: id.to_string(),
+            scenario: PathBuf::from(scenario),
+            kind,
+        }
+    }
+}
+
+/// The bond factors of the paper (§2.4): low and high stiffness bond.
+pub const K_LOW: f64 = 0.001;
+pub const K_HIGH: f64 = 5.0;
+
+/// The calibration blocks of Tables 1 and 3.
+pub fn calibration_cases() -> Vec<Case> {
+    vec![
+        Case::new(
+            "table1_tension",
+            "scenarios/calibration/table1_tension.toml",
+            CaseKind::Calibration {
+                table: Table::One,
+                test: BlockTest::Tension,
+            },
+        ),
+        Case::new(
+            "table1_compression",
+            "scenarios/calibration/table1_compression.toml",
+            CaseKind::Calibration {
+                table: Table::One,
+                test: BlockTest::Compression,
+            },
+        ),
+        Case::new(
+            "table3_compression",
+            "scenarios/calibration/table3_compression.toml",
+            CaseKind::Calibration {
+                table: Table::Three,
+                test: BlockTest::Compression,
+            },
+        ),
+    ]
+}
+
+/// The Bosco beams of Table 2: AE0–AE10 with K = 0.001 and AE4–AE10 with K = 5.
+pub fn bosco_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    for (file, label) in [
+        ("ae0", "AE0"),
+        ("ae4", "AE4"),
+        ("ae5", "AE5"),
+        ("ae8", "AE8"),
+        ("ae10", "AE10"),
+    ] {
+        cases.push(bosco(file, label, K_LOW));
+    }
+    for (file, label) in [
+        ("ae4_k5", "AE4"),
+        ("ae5_k5", "AE5"),
+        ("ae8_k5", "AE8"),
+        ("ae10_k5", "AE10"),
+    ] {
+        cases.push(bosco(file, label, K_HIGH));
+    }
+    cases
+}
+
+fn bosco(file: &str, label: &str, k: f64) -> Case {
+    Case::new(
+        file,
+        &format!("scenarios/bosco_1990/{file}.toml"),
+        CaseKind::Bosco {
+            label: label.to_string(),
+            k,
+        },
+    )
+}
+
+/// The Bažant–Kazemi beams, d = 40.64, 60.96 and 81.28 mm.
+pub fn shear_cases() -> Vec<Case> {
+    [("d40", 40.64), ("d61", 60.96), ("d81", 81.28)]
+        .iter()
+        .map(|&(file, d_mm)| {
+            Case::new(
+                file,
+                &format!("scenarios/bazant_kazemi_1991/{file}.toml"),
+                CaseKind::Shear { d_mm },
+            )
+        })
+        .collect()
+}
+
+/// Every case of the full validation.
+pub fn full_cases() -> Vec<Case> {
+    let mut cases = calibration_cases();
+    cases.extend(bosco_cases());
+    cases.extend(shear_cases());
+    cases
+}
+
+/// The quick subset (run with one seed): the Table 1 tension block only. A Bosco beam takes
+/// longer than the five minutes the quick run is meant for on a shared two-core machine.
+pub fn quick_cases() -> Vec<Case> {
+    calibration_cases()
+        .into_iter()
+        .filter(|c| c.id == "table1_tension")
+        .collect()
+}

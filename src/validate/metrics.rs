@@ -1,0 +1,110 @@
+//! Numbers read off a load–deflection curve (the records of one run, in step order; the curve
+//! starts at the origin). Pure functions: snap-backs make the deflection non-monotone, so every
+//! function walks the path in step order.
+
+use crate::record::StepRecord;
+
+/// A load drop of this fraction below the running maximum marks the cracking load.
+pub const CRACKING_DROP: f64 = 0.10;
+
+/// Largest load and its deflection (`None` without finite records).
+pub fn peak(records: &[StepRecord]) -> Option<(f64, f64)> {
+    records
+        .iter()
+        .filter(|r| r.load_kn.is_finite())
+        .max_by(|a, b| a.load_kn.total_cmp(&b.load_kn))
+        .map(|r| (r.load_kn, r.deflection_mm))
+}
+
+/// Points `(deflection, load)` of the path, starting at the origin.
+fn path(records: &[StepRecord]) -> impl Iterator<Item = (f64, f64)> + '_ {
+    std::iter::once((0.0, 0.0)).chain(records.iter().map(|r| (r.deflection_mm, r.load_kn)))
+}
+
+/// Load where the path first reaches the deflection `d` (linear between records); `None` if
+/// it never does.
+pub fn load_at_deflection(records: &[StepRecord], d: f64) -> Option<f64> {
+    let pts: Vec<(f64, f64)> = path(records).collect();
+    pts.windows(2).find_map(|w| {
+        let ((d0, p0), (d1, p1)) = (w[0], w[1]);
+        if d0 < d && d1 >= d {
+            let t = (d - d0) / (d1 - d0);
+            Some(p0 + t * (p1 - p0))
+        } else {
+            None
+        }
+    })
+}
+
+/// Work `∫ P dδ` along the path until it first reaches the deflection `d` (kN·mm = J); `None`
+/// if it never does. Snap-back segments count with their sign.
+pub fn work_up_to(records: &[StepRecord], d: f64) -> Option<f64> {
+    let pts: Vec<(f64, f64)> = path(records).collect();
+    let mut w = 0.0;
+    for s in pts.windows(2) {
+        let ((d0, p0), (d1, p1)) = (s[0], s[1]);
+        if d0 < d && d1 >= d {
+            let t = (d - d0) / (d1 - d0);
+            let pd = p0 + t * (p1 - p0);
+            return Some(w + 0.5 * (p0 + pd) * (d - d0));
+        }
+        w += 0.5 * (p0 + p1) * (d1 - d0);
+    }
+    None
+}
+
+/// Largest deflection reached along the path.
+pub fn max_deflection(records: &[StepRecord]) -> f64 {
+    records.iter().map(|r| r.deflection_mm).fold(0.0, f64::max)
+}
+
+/// Cracking point `(load, deflection)`: the running maximum of the load (and where it was
+/// reached) when the load first falls more than [`CRACKING_DROP`] below it; `None` when the load
+/// never drops that much.
+pub fn cracking_point(records: &[StepRecord]) -> Option<(f64, f64)> {
+    let mut max = (f64::NEG_INFINITY, 0.0);
+    for r in records {
+        if r.load_kn > max.0 {
+            max = (r.load_kn, r.deflection_mm);
+        }
+        if max.0 > 0.0 && r.load_kn < (1.0 - CRACKING_DROP) * max.0 {
+            return Some(max);
+        }
+    }
+    None
+}
+
+/// Cracking load (see [`cracking_point`]).
+pub fn cracking_load(records: &[StepRecord]) -> Option<f64> {
+    cracking_point(records).map(|p| p.0)
+}
+
+/// Load of the last record.
+pub fn final_load(records: &[StepRecord]) -> Option<f64> {
+    records.last().map(|r| r.load_kn)
+}
+
+/// Ductility ratio: load at the end of the run over the cracking load (the peak when the curve
+/// never drops). Brittle below 1 (the load never recovers the cracking load), ductile at or
+/// above 1 (the bar carries at least the cracking load to the maximum deflection).
+pub fn ductility_ratio(records: &[StepRecord]) -> Option<f64> {
+    let cracking = cracking_load(records).or_else(|| peak(records).map(|p| p.0))?;
+    let last = final_load(records)?;
+    if cracking > 0.0 {
+        Some(last / cracking)
+    } else {
+        None
+    }
+}
+
+/// The last record after the peak with its load as a fraction of the peak (`None` before any
+/// positive peak).
+pub fn final_fraction_of_peak(records: &[StepRecord]) -> Option<f64> {
+    let (p, _) = peak(records)?;
+    let last = final_load(records)?;
+    if p > 0.0 {
+        Some(last / p)
+    } else {
+        None
+    }
+}

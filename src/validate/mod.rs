@@ -1,0 +1,491 @@
+//! `rcdem validate` (SPEC §7): the paper's cases run with several seeds and the numbers set
+//! against the paper's tables, written as a markdown report.
+//!
+//! - [`cases`]: the case list (calibration blocks, Bosco beams, Bažant–Kazemi beams) and the
+//!   quick subset.
+//! - [`runs`]: one case with one seed through [`crate::job::run`] into `out_dir/<case>/seed<N>/`;
+//!   [`readback`] reads the run's `summary.json`, `curve.csv` and final contacts back.
+//! - [`reference`](mod@reference): the reference CSVs of `validation/reference/`.
+//! - [`metrics`]: numbers read off a load–deflection curve.
+//! - [`elastic`]: macro E and ν of a calibration block from one linear solve.
+//! - [`calibration`], [`bosco`], [`shear`]: the checks of each group, with why-notes where a
+//!   target is missed or a number could not be measured.
+//! - [`check`]: target, measured value, PASS/MISS/NO DATA; [`report`]: the markdown writer.
+//!
+//! The scenarios are run as they are, with only the seed replaced; nothing is tuned.
+
+pub mod bosco;
+pub mod calibration;
+pub mod cases;
+pub mod check;
+pub mod elastic;
+pub mod metrics;
+pub mod readback;
+pub mod reference;
+pub mod report;
+pub mod runs;
+pub mod shear;
+
+use crate::record::StepRecord;
+use cases::{Case, CaseKind};
+use check::{Check, Verdict};
+use reference::References;
+use runs::SeedRun;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Anything that stops the validation as a whole (a failed run does not: it is reported).
+#[derive(Debug, thiserror::Error)]
+pub enum ValidateError {
+    #[error("{path}: bad reference file: {message}")]
+    Reference { path: PathBuf, message: String },
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("no seeds to run")]
+    NoSeeds,
+    #[error("no cases to run")]
+    NoCases,
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ValidateError + '_ {
+    move |source| ValidateError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// What the validation reports as it goes.
+#[derive(Debug)]
+pub enum ProgressEvent<'a> {
+    /// Run `index` (from 1) of `total` starts.
+    RunStarted {
+        case: &'a str,
+        seed: u64,
+        index: usize,
+        total: usize,
+        command: &'a str,
+    },
+    /// A step of the current run was accepted.
+    Step {
+        case: &'a str,
+        seed: u64,
+        record: &'a StepRecord,
+        peak_kn: f64,
+    },
+    /// Run `index` of `total` ended (completed or not).
+    RunFinished {
+        case: &'a str,
+        seed: u64,
+        index: usize,
+        total: usize,
+        status: &'a str,
+    },
+}
+
+/// Progress callback.
+pub type ProgressFn = dyn Fn(&ProgressEvent<'_>);
+
+/// How to validate.
+pub struct ValidateOptions {
+    /// The quick subset ([`cases::quick_cases`]) with the first seed only.
+    pub quick: bool,
+    /// Run folders go to `out_dir/<case>/seed<N>/` (default `validation/runs`).
+    pub out_dir: PathBuf,
+    /// The markdown report (default `validation/report.md`).
+    pub report_path: PathBuf,
+    /// Seeds of every case (default `[1, 2]`: the paper ran two assemblies per case).
+    pub seeds: Vec<u64>,
+    /// Repository root: scenario files and `reference_dir` are relative to it (default `.`).
+    pub root: PathBuf,
+    /// Reference CSVs, relative to `root` (default `validation/reference`).
+    pub reference_dir: PathBuf,
+    /// Read back the runs already in `out_dir` (those with a `summary.json`) instead of running
+    /// them again; only the missing ones are run. For rewriting the report.
+    pub reuse: bool,
+    /// Called at the start and end of every run and after every step.
+    pub progress: Option<Box<ProgressFn>>,
+}
+
+impl Default for ValidateOptions {
+    fn default() -> Self {
+        ValidateOptions {
+            quick: false,
+            out_dir: PathBuf::from("validation/runs"),
+            report_path: PathBuf::from("validation/report.md"),
+            seeds: vec![1, 2],
+            root: PathBuf::from("."),
+            reference_dir: reference::default_dir(),
+            reuse: false,
+            progress: None,
+        }
+    }
+}
+
+impl std::fmt::Debug for ValidateOptions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ValidateOptions")
+            .field("quick", &self.quick)
+            .field("out_dir", &self.out_dir)
+            .field("report_path", &self.report_path)
+            .field("seeds", &self.seeds)
+            .field("root", &self.root)
+            .field("reference_dir", &self.reference_dir)
+            .field("reuse", &self.reuse)
+            .field("progress", &self.progress.is_some())
+            .finish()
+    }
+}
+
+/// Why a target was missed or a number is missing, from the data of the runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Why {
+    pub section: String,
+    pub quantity: String,
+    pub verdict: String,
+    pub text: String,
+}
+
+impl Why {
+    /// A note on check `c`.
+    pub fn new(c: &Check, text: &str) -> Why {
+        Why {
+            section: c.section.clone(),
+            quantity: c.quantity.clone(),
+            verdict: c.verdict.label().to_string(),
+            text: text.to_string(),
+        }
+    }
+}
+
+/// One run in the report's runs table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunRow {
+    pub case_id: String,
+    pub seed: u64,
+    pub dir: PathBuf,
+    pub command: String,
+    pub completed: bool,
+    /// `completed = …, stop_reason = …` or the job's error.
+    pub status: String,
+    pub steps: usize,
+    pub peak_kn: Option<f64>,
+    pub wall_s: Option<f64>,
+    /// Read back from an earlier validation (`reuse`), not run by this one.
+    pub reused: bool,
+}
+
+impl RunRow {
+    fn of(r: &SeedRun) -> RunRow {
+        RunRow {
+            case_id: r.case_id.clone(),
+            seed: r.seed,
+            dir: r.dir.clone(),
+            command: r.command.clone(),
+            completed: r.completed(),
+            status: r.status(),
+            steps: r.records.len(),
+            peak_kn: r.peak_kn(),
+            wall_s: r.summary.as_ref().map(|s| s.wall_s),
+            reused: r.reused,
+        }
+    }
+}
+
+/// The pictures of one case: its curves with the seeds overlaid and the crack picture of the
+/// first seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub section: String,
+    pub case_id: String,
+    pub curves: Option<PathBuf>,
+    pub cracks: Option<PathBuf>,
+}
+
+/// Everything the validation found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidationReport {
+    pub quick: bool,
+    pub seeds: Vec<u64>,
+    pub cases: Vec<String>,
+    pub checks: Vec<Check>,
+    pub whys: Vec<Why>,
+    pub runs: Vec<RunRow>,
+    pub figures: Vec<Figure>,
+    pub report_path: PathBuf,
+    pub wall_s: f64,
+    /// `git describe --always --dirty` of the working tree the validation ran in, if known.
+    pub revision: Option<String>,
+}
+
+impl ValidationReport {
+    /// Number of checks with the verdict label `label` ("PASS", "MISS", "NO DATA", "info").
+    pub fn count(&self, label: &str) -> usize {
+        self.checks
+            .iter()
+            .filter(|c| c.verdict.label() == label)
+            .count()
+    }
+
+    /// Number of checks that passed.
+    pub fn passed(&self) -> usize {
+        self.checks
+            .iter()
+            .filter(|c| c.verdict == Verdict::Pass)
+            .count()
+    }
+
+    /// Number of checks that missed their target.
+    pub fn missed(&self) -> usize {
+        self.checks
+            .iter()
+            .filter(|c| c.verdict == Verdict::Miss)
+            .count()
+    }
+
+    /// Number of checks without data.
+    pub fn no_data(&self) -> usize {
+        self.checks
+            .iter()
+            .filter(|c| matches!(c.verdict, Verdict::NoData(_)))
+            .count()
+    }
+}
+
+impl std::fmt::Display for ValidationReport {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} validation: {} runs, {} PASS, {} MISS, {} NO DATA in {:.1} min; report {}",
+            if self.quick { "quick" } else { "full" },
+            self.runs.len(),
+            self.passed(),
+            self.missed(),
+            self.no_data(),
+            self.wall_s / 60.0,
+            self.report_path.display()
+        )
+    }
+}
+
+/// Run the validation ([`cases::full_cases`], or [`cases::quick_cases`] with `opts.quick`) and
+/// write the report.
+pub fn run(opts: &ValidateOptions) -> Result<ValidationReport, ValidateError> {
+    let cases = if opts.quick {
+        cases::quick_cases()
+    } else {
+        cases::full_cases()
+    };
+    run_cases(opts, &cases)
+}
+
+/// Run the given cases with the seeds of `opts` (the first one only with `opts.quick`), compare
+/// with the references and write the report.
+pub fn run_cases(
+    opts: &ValidateOptions,
+    cases: &[Case],
+) -> Result<ValidationReport, ValidateError> {
+    let start = Instant::now();
+    if cases.is_empty() {
+        return Err(ValidateError::NoCases);
+    }
+    let seeds: Vec<u64> = if opts.quick {
+        opts.seeds.iter().take(1).copied().collect()
+    } else {
+        opts.seeds.clone()
+    };
+    if seeds.is_empty() {
+        return Err(ValidateError::NoSeeds);
+    }
+    let refs = References::load(&opts.root.join(&opts.reference_dir))?;
+    std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
+    let progress = opts.progress.as_deref();
+    let total = cases.len() * seeds.len();
+    let mut all = Vec::with_capacity(total);
+    for case in cases {
+        for &seed in &seeds {
+            let index = all.len() + 1;
+            let dir = runs::run_dir(&opts.out_dir, case, seed);
+            let command = runs::command(case, seed, &dir);
+            if let Some(p) = progress {
+                p(&ProgressEvent::RunStarted {
+                    case: &case.id,
+                    seed,
+                    index,
+                    total,
+                    command: &command,
+                });
+            }
+            let done = opts.reuse && dir.join("summary.json").exists();
+            let r = if done {
+                runs::read_seed(case, seed, &opts.root, &opts.out_dir)
+            } else {
+                runs::run_seed(case, seed, &opts.root, &opts.out_dir, progress)
+            };
+            if let Some(p) = progress {
+                p(&ProgressEvent::RunFinished {
+                    case: &case.id,
+                    seed,
+                    index,
+                    total,
+                    status: &r.status(),
+                });
+            }
+            all.push(r);
+        }
+    }
+    let mut report = analyse(cases, &all, &refs, &opts.out_dir)?;
+    report.quick = opts.quick;
+    report.seeds = seeds;
+    report.report_path = opts.report_path.clone();
+    report.wall_s = start.elapsed().as_secs_f64();
+    report.revision = revision(&opts.root);
+    report::write(&opts.report_path, &report)?;
+    Ok(report)
+}
+
+/// `git describe --always --dirty` in `root` (provenance of the report; `None` without git).
+fn revision(root: &Path) -> Option<String> {
+    let out = std::process::Command::new("git")
+        .args(["describe", "--always", "--dirty"])
+        .current_dir(root)
+        .output()
+        .ok()?;
+    let text = String::from_utf8(out.stdout).ok()?;
+    let text = text.trim();
+    (out.status.success() && !text.is_empty()).then(|| text.to_string())
+}
+
+/// Section of a case in the report.
+fn section_of(case: &Case) -> String {
+    match &case.kind {
+        CaseKind::Calibration { table, .. } => format!(
+            "Calibration — {}",
+            table.macro_label().trim_end_matches("(b)")
+        ),
+        CaseKind::Bosco { .. } => bosco::SECTION.to_string(),
+        CaseKind::Shear { .. } => shear::SECTION.to_string(),
+    }
+}
+
+/// Checks, why-notes, runs and figures of a set of finished runs (figures are written into
+/// `out_dir/<case>/curves.svg`).
+pub fn analyse(
+    cases: &[Case],
+    all: &[SeedRun],
+    refs: &References,
+    out_dir: &Path,
+) -> Result<ValidationReport, ValidateError> {
+    let of =
+        |case: &Case| -> Vec<&SeedRun> { all.iter().filter(|r| r.case_id == case.id).collect() };
+    let mut checks = Vec::new();
+    let mut whys = Vec::new();
+    let mut figures = Vec::new();
+    let mut sizes = Vec::new();
+    for case in cases {
+        let runs = of(case);
+        let (c, w) = match &case.kind {
+            CaseKind::Calibration { .. } => calibration::checks(case, &runs, refs),
+            CaseKind::Bosco { .. } => bosco::case_checks(case, &runs, refs),
+            CaseKind::Shear { d_mm } => {
+                let (c, w, v) = shear::case_checks(case, &runs, refs);
+                sizes.push((
+                    *d_mm,
+                    v,
+                    runs.iter().map(|r| r.command.clone()).collect::<Vec<_>>(),
+                ));
+                (c, w)
+            }
+        };
+        checks.extend(c);
+        whys.extend(w);
+        figures.push(figure(case, &runs, out_dir)?);
+    }
+    // K = 5 against K = 0.001, per Table 2 label with both
+    for case in cases {
+        if let CaseKind::Bosco { label, k } = &case.kind {
+            if *k != cases::K_HIGH {
+                continue;
+            }
+            let low = cases.iter().find(|c| matches!(&c.kind, CaseKind::Bosco { label: l, k } if l == label && *k == cases::K_LOW));
+            if let Some(low) = low {
+                let c = bosco::bond_comparison(label, &of(low), &of(case));
+                if !matches!(c.verdict, Verdict::Pass) {
+                    whys.push(Why::new(
+                        &c,
+                        match &c.verdict {
+                            Verdict::NoData(_) => "The runs did not get far enough past cracking to compare the two bonds.",
+                            _ => "The high-stiffness bond did not stiffen the cracked response: with the bond far from its \
+                                  plateau (§2.4), K only sets how much of the bar's force reaches the particles near the \
+                                  crack.",
+                        },
+                    ));
+                }
+                checks.push(c);
+            }
+        }
+    }
+    if sizes.len() > 1 {
+        sizes.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let v: Vec<(f64, Option<f64>)> = sizes.iter().map(|s| (s.0, s.1)).collect();
+        let commands: Vec<String> = sizes.iter().flat_map(|s| s.2.clone()).collect();
+        for c in shear::size_checks(&v, &commands) {
+            if c.verdict == Verdict::Miss {
+                whys.push(Why::new(
+                    &c,
+                    "The nominal shear strength did not fall with size: the fracture process zone (set by the particle \
+                     size and G_ft) is not small against the depth, or the larger beams failed in flexure.",
+                ));
+            }
+            checks.push(c);
+        }
+    }
+    Ok(ValidationReport {
+        quick: false,
+        seeds: Vec::new(),
+        cases: cases.iter().map(|c| c.id.clone()).collect(),
+        checks,
+        whys,
+        runs: all.iter().map(RunRow::of).collect(),
+        figures,
+        report_path: PathBuf::new(),
+        wall_s: 0.0,
+        revision: None,
+    })
+}
+
+/// Write the overlay of the seeds of a case and find the crack picture of its first seed.
+fn figure(case: &Case, runs: &[&SeedRun], out_dir: &Path) -> Result<Figure, ValidateError> {
+    let with_steps: Vec<&&SeedRun> = runs.iter().filter(|r| !r.records.is_empty()).collect();
+    let curves = if with_steps.is_empty() {
+        None
+    } else {
+        let dir = out_dir.join(&case.id);
+        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+        let path = dir.join("curves.svg");
+        let names: Vec<String> = with_steps
+            .iter()
+            .map(|r| format!("seed {}", r.seed))
+            .collect();
+        let curves: Vec<(&str, &[StepRecord])> = with_steps
+            .iter()
+            .zip(&names)
+            .map(|(r, n)| (n.as_str(), r.records.as_slice()))
+            .collect();
+        let title = format!("{} ({})", case.id, case.scenario.display());
+        crate::output::curve::write_overlay_svg(&path, &title, &curves).map_err(io(&path))?;
+        Some(path)
+    };
+    let cracks = runs
+        .first()
+        .map(|r| r.dir.join("cracks.svg"))
+        .filter(|p| p.exists());
+    Ok(Figure {
+        section: section_of(case),
+        case_id: case.id.clone(),
+        curves,
+        cracks,
+    })
+}

@@ -1,0 +1,177 @@
+//! Running one case with one seed through `job::run` into `out_dir/<case>/seed<N>/`, and reading
+//! its files back.
+
+use super::cases::Case;
+use super::readback::{read_curve, read_summary, RunSummary};
+use super::ProgressEvent;
+use crate::job::{self, RunOptions};
+use crate::record::StepRecord;
+use crate::scenario::Scenario;
+use std::path::{Path, PathBuf};
+
+/// One run of a case with one seed: what it wrote, or why it wrote nothing.
+#[derive(Debug, Clone)]
+pub struct SeedRun {
+    pub case_id: String,
+    pub seed: u64,
+    /// The run folder.
+    pub dir: PathBuf,
+    /// The command that reproduces the run.
+    pub command: String,
+    /// The scenario with its seed replaced (`None` if the file could not be loaded).
+    pub scenario: Option<Scenario>,
+    /// `summary.json` (absent when the job failed before the solver).
+    pub summary: Option<RunSummary>,
+    /// `curve.csv`, one record per converged step.
+    pub records: Vec<StepRecord>,
+    /// The job's error, if it returned one (scenario, packing, model, solver or file).
+    pub error: Option<String>,
+    /// Read back from an earlier validation instead of run now.
+    pub reused: bool,
+}
+
+impl SeedRun {
+    /// Whether a stop criterion of the scenario ended the run (deflection or load drop).
+    pub fn completed(&self) -> bool {
+        self.summary.as_ref().is_some_and(|s| s.completed) && self.error.is_none()
+    }
+
+    /// Peak load (kN) of the records, if any.
+    pub fn peak_kn(&self) -> Option<f64> {
+        super::metrics::peak(&self.records).map(|p| p.0)
+    }
+
+    /// How the run ended, for NO DATA reasons and the runs table: `completed = …, stop_reason = …`
+    /// from `summary.json`, or the job's error.
+    pub fn status(&self) -> String {
+        match (&self.summary, &self.error) {
+            (Some(s), Some(e)) if !s.stop_reason.contains(e.as_str()) => format!(
+                "completed = {}, stop_reason = {} ({e})",
+                s.completed, s.stop_reason
+            ),
+            (Some(s), _) => format!(
+                "completed = {}, stop_reason = {}",
+                s.completed, s.stop_reason
+            ),
+            (None, Some(e)) => format!("no summary.json: {e}"),
+            (None, None) => "no summary.json".to_string(),
+        }
+    }
+}
+
+/// Run folder of a case and seed.
+pub fn run_dir(out_dir: &Path, case: &Case, seed: u64) -> PathBuf {
+    out_dir.join(&case.id).join(format!("seed{seed}"))
+}
+
+/// The CLI command that reproduces a run.
+pub fn command(case: &Case, seed: u64, dir: &Path) -> String {
+    format!(
+        "rcdem run {} --seed {seed} --out {}",
+        case.scenario.display(),
+        dir.display()
+    )
+}
+
+/// Remove what an earlier run left in `dir`, so that a run that fails early is not read back
+/// with an older run's files.
+fn clear_previous(dir: &Path) {
+    for f in ["summary.json", "curve.csv", "curve.svg", "cracks.svg"] {
+        let _ = std::fs::remove_file(dir.join(f));
+    }
+    let _ = std::fs::remove_dir_all(dir.join("vtk"));
+}
+
+/// Run `case` with `seed` (the scenario file is read from `root`), reporting steps to `progress`.
+pub fn run_seed(
+    case: &Case,
+    seed: u64,
+    root: &Path,
+    out_dir: &Path,
+    progress: Option<&super::ProgressFn>,
+) -> SeedRun {
+    let dir = run_dir(out_dir, case, seed);
+    let mut run = SeedRun {
+        case_id: case.id.clone(),
+        seed,
+        command: command(case, seed, &dir),
+        dir: dir.clone(),
+        scenario: None,
+        summary: None,
+        records: Vec::new(),
+        error: None,
+        reused: false,
+    };
+    let mut scenario = match Scenario::load(&root.join(&case.scenario)) {
+        Ok(s) => s,
+        Err(e) => {
+            run.error = Some(e.to_string());
+            return run;
+        }
+    };
+    scenario.seed = seed;
+    clear_previous(&dir);
+    let mut on_step = |r: &StepRecord, p: f64| {
+        if let Some(f) = progress {
+            f(&ProgressEvent::Step {
+                case: &case.id,
+                seed,
+                record: r,
+                peak_kn: p,
+            });
+        }
+    };
+    let opts = RunOptions {
+        out_dir: dir.clone(),
+        solver: scenario.solver.kind,
+        threads: 1,
+        progress: Some(&mut on_step),
+    };
+    if let Err(e) = job::run(&scenario, opts) {
+        run.error = Some(e.to_string());
+    }
+    run.scenario = Some(scenario);
+    read_back(&mut run);
+    run
+}
+
+/// A run of `case` with `seed` as an earlier validation left it in `out_dir` (not run again).
+pub fn read_seed(case: &Case, seed: u64, root: &Path, out_dir: &Path) -> SeedRun {
+    let dir = run_dir(out_dir, case, seed);
+    let mut run = SeedRun {
+        case_id: case.id.clone(),
+        seed,
+        command: command(case, seed, &dir),
+        dir,
+        scenario: None,
+        summary: None,
+        records: Vec::new(),
+        error: None,
+        reused: false,
+    };
+    match Scenario::load(&root.join(&case.scenario)) {
+        Ok(mut s) => {
+            s.seed = seed;
+            run.scenario = Some(s);
+        }
+        Err(e) => run.error = Some(e.to_string()),
+    }
+    run.reused = true;
+    read_back(&mut run);
+    run
+}
+
+/// Fill the summary and the records of `run` from its folder, keeping the first error.
+fn read_back(run: &mut SeedRun) {
+    let dir = run.dir.clone();
+    match read_summary(&dir.join("summary.json")) {
+        Ok(s) => run.summary = Some(s),
+        Err(e) if run.error.is_none() => run.error = Some(e.to_string()),
+        Err(_) => {}
+    }
+    match read_curve(&dir.join("curve.csv")) {
+        Ok(r) => run.records = r,
+        Err(e) if run.error.is_none() && run.summary.is_some() => run.error = Some(e.to_string()),
+        Err(_) => {}
+    }
+}

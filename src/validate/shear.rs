@@ -1,0 +1,311 @@
+//! Bažant–Kazemi (1991) four-point bending without stirrups, paper §3.2: peak loads, nominal
+//! shear strength `v = V / (b d)` with `V = P / 2` against size, and the crack pattern of the
+//! final state (a diagonal shear crack in a shear span is expected).
+//!
+//! No test values are available here: the peaks are set against the Bažant–Sun (1987) formula
+//! estimates as an order-of-magnitude check only.
+//!
+//! Crack indicators, from the final `vtk/contacts_*.vtu` of a run:
+//! * shear-span share: the crack opening summed over the contacts in the two shear spans
+//!   (between a support and the nearer load plate) over that summed over the whole span;
+//! * inclination: of the opening-weighted principal axis of the contacts of the more opened shear
+//!   span whose opening is at least [`OPENING_FLOOR`] of that span's largest one (0° horizontal,
+//!   90° vertical; a flexural crack is near 90°, a diagonal shear crack in between).
+
+use super::calibration::peak_reached;
+use super::cases::{Case, CaseKind};
+use super::check::{aggregate, Check, Measured, Target, Verdict};
+use super::readback::{last_contacts_file, read_contacts, ContactState};
+use super::reference::References;
+use super::runs::SeedRun;
+use super::Why;
+
+/// Section title in the report.
+pub const SECTION: &str = "Bažant–Kazemi (1991) four-point bending — diagonal shear";
+/// Order-of-magnitude band around the formula estimate (±50 %).
+pub const TOL_FORMULA: f64 = 0.5;
+/// A diagonal-shear failure opens its widest cracks in the shear spans.
+pub const MIN_SHEAR_SHARE: f64 = 0.5;
+/// Inclination band of a diagonal crack (degrees from the beam axis).
+pub const DIAGONAL_DEG: (f64, f64) = (20.0, 70.0);
+/// Contacts below this fraction of the largest opening of a span are left out of the fit.
+pub const OPENING_FLOOR: f64 = 0.1;
+
+/// The x ranges `[left shear span, constant-moment region, right shear span]` of a four-point
+/// beam of length `l`, support span `s` and load spacing `a`, centred on `l/2`.
+pub fn regions(l: f64, s: f64, a: f64) -> [(f64, f64); 3] {
+    let c = 0.5 * l;
+    [
+        (c - 0.5 * s, c - 0.5 * a),
+        (c - 0.5 * a, c + 0.5 * a),
+        (c + 0.5 * a, c + 0.5 * s),
+    ]
+}
+
+/// Inclination (degrees in [0, 90] from the x axis) of the weighted principal axis of `pts`
+/// `(position, weight)`; `None` with fewer than two points or no spread.
+pub fn principal_inclination(pts: &[([f64; 2], f64)]) -> Option<f64> {
+    let w: f64 = pts.iter().map(|p| p.1).sum();
+    if pts.len() < 2 || w <= 0.0 {
+        return None;
+    }
+    let mx = pts.iter().map(|p| p.1 * p.0[0]).sum::<f64>() / w;
+    let my = pts.iter().map(|p| p.1 * p.0[1]).sum::<f64>() / w;
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for (x, wi) in pts {
+        let (dx, dy) = (x[0] - mx, x[1] - my);
+        sxx += wi * dx * dx;
+        syy += wi * dy * dy;
+        sxy += wi * dx * dy;
+    }
+    if sxx + syy <= 0.0 {
+        return None;
+    }
+    let theta = 0.5 * (2.0 * sxy).atan2(sxx - syy);
+    Some(theta.to_degrees().abs())
+}
+
+/// Crack indicators of a final state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrackIndicators {
+    /// Crack opening in the shear spans over that in the whole span.
+    pub shear_share: f64,
+    /// Inclination of the main crack of the more opened shear span (degrees).
+    pub inclination_deg: Option<f64>,
+    /// Contacts with damage ≥ 0.5 in the shear spans and in the constant-moment region.
+    pub damaged_shear: usize,
+    pub damaged_moment: usize,
+}
+
+/// The crack indicators of `contacts` for the [`regions`] `r`.
+pub fn crack_indicators(contacts: &[ContactState], r: &[(f64, f64); 3]) -> Option<CrackIndicators> {
+    let inside = |c: &ContactState, k: usize| (r[k].0..r[k].1).contains(&c.x[0]);
+    let sum = |k: usize| {
+        contacts
+            .iter()
+            .filter(|c| inside(c, k))
+            .map(|c| c.opening.max(0.0))
+            .sum::<f64>()
+    };
+    let (left, mid, right) = (sum(0), sum(1), sum(2));
+    let total = left + mid + right;
+    if total <= 0.0 {
+        return None;
+    }
+    let span = if right > left { 2 } else { 0 };
+    let max = contacts
+        .iter()
+        .filter(|c| inside(c, span))
+        .map(|c| c.opening)
+        .fold(0.0, f64::max);
+    let pts: Vec<([f64; 2], f64)> = contacts
+        .iter()
+        .filter(|c| inside(c, span) && c.opening >= OPENING_FLOOR * max && c.opening > 0.0)
+        .map(|c| (c.x, c.opening))
+        .collect();
+    let damaged = |k: usize| {
+        contacts
+            .iter()
+            .filter(|c| inside(c, k) && c.damage >= 0.5)
+            .count()
+    };
+    Some(CrackIndicators {
+        shear_share: (left + right) / total,
+        inclination_deg: principal_inclination(&pts),
+        damaged_shear: damaged(0) + damaged(2),
+        damaged_moment: damaged(1),
+    })
+}
+
+/// Crack indicators of a run's final state, or why there are none.
+pub fn run_indicators(run: &SeedRun) -> Result<CrackIndicators, String> {
+    let s = run.scenario.as_ref().ok_or_else(|| run.status())?;
+    if !peak_reached(run) {
+        return Err(format!(
+            "the run did not go past its peak: {}",
+            run.status()
+        ));
+    }
+    let (span, spacing) = match (s.loading.span_mm, s.loading.load_spacing_mm) {
+        (Some(a), Some(b)) => (a, b),
+        _ => return Err("the scenario has no span or load spacing".into()),
+    };
+    let file = last_contacts_file(&run.dir.join("vtk")).map_err(|e| e.to_string())?;
+    let contacts = read_contacts(&file).map_err(|e| e.to_string())?;
+    crack_indicators(&contacts, &regions(s.specimen.length_mm, span, spacing))
+        .ok_or_else(|| "no open crack in the span".to_string())
+}
+
+/// Nominal shear strength (MPa) of a total load `P` (kN): `v = (P/2) / (b d)`.
+pub fn nominal_shear_mpa(p_kn: f64, b_mm: f64, d_mm: f64) -> f64 {
+    0.5 * p_kn * 1e3 / (b_mm * d_mm)
+}
+
+/// The peak load of a run, if it went past its peak (or completed).
+fn peak_of(run: &SeedRun) -> Result<f64, String> {
+    super::bosco::peak_of(run)
+}
+
+/// Checks of one Bažant–Kazemi case; returns also the mean nominal strength for the size trend.
+pub fn case_checks(
+    case: &Case,
+    runs: &[&SeedRun],
+    refs: &References,
+) -> (Vec<Check>, Vec<Why>, Option<f64>) {
+    let CaseKind::Shear { d_mm } = case.kind else {
+        return (Vec::new(), Vec::new(), None);
+    };
+    let name = format!("d = {d_mm} mm");
+    let commands: Vec<String> = runs.iter().map(|r| r.command.clone()).collect();
+    let b = runs
+        .iter()
+        .find_map(|r| r.scenario.as_ref())
+        .map(|s| s.specimen.thickness_mm);
+    let est = refs.shear_estimate(d_mm);
+    let mut out = Vec::new();
+    let mut why = Vec::new();
+    let peaks: Vec<(u64, Result<f64, String>)> =
+        runs.iter().map(|r| (r.seed, peak_of(r))).collect();
+    let (p, pd) = aggregate(&peaks, "kN", 2);
+    let c = Check::new(
+        SECTION,
+        &format!("{name}: peak load P"),
+        "kN",
+        match est {
+            Some(e) => Target::Within {
+                reference: e.p_kn,
+                tolerance: TOL_FORMULA,
+            },
+            None => Target::Info,
+        },
+        "Bažant–Sun (1987) FORMULA estimate, not test data (order of magnitude, ±50 %)",
+        p,
+    )
+    .with_detail(pd)
+    .with_commands(commands.clone());
+    if let Verdict::NoData(r) = &c.verdict {
+        why.push(Why::new(
+            &c,
+            &format!("The solver did not follow the response through its peak: {r}."),
+        ));
+    }
+    out.push(c);
+    let mut v_mean = None;
+    if let Some(b) = b {
+        let v: Vec<(u64, Result<f64, String>)> = peaks
+            .iter()
+            .map(|(s, p)| (*s, p.clone().map(|p| nominal_shear_mpa(p, b, d_mm))))
+            .collect();
+        let (m, d) = aggregate(&v, "MPa", 3);
+        v_mean = m.value();
+        out.push(
+            Check::new(
+                SECTION,
+                &format!("{name}: v = (P/2) / (b d)"),
+                "MPa",
+                Target::Info,
+                &match est {
+                    Some(e) => format!("Bažant–Sun (1987) FORMULA: {} MPa", e.v_u_mpa),
+                    None => "—".into(),
+                },
+                m,
+            )
+            .with_detail(d)
+            .with_commands(commands.clone()),
+        );
+    }
+    let ind: Vec<(u64, Result<CrackIndicators, String>)> =
+        runs.iter().map(|r| (r.seed, run_indicators(r))).collect();
+    let share: Vec<(u64, Result<f64, String>)> = ind
+        .iter()
+        .map(|(s, i)| (*s, i.as_ref().map(|i| i.shear_share).map_err(Clone::clone)))
+        .collect();
+    let (m, mut d) = aggregate(&share, "", 2);
+    let counts: Vec<String> = ind
+        .iter()
+        .filter_map(|(s, i)| {
+            i.as_ref()
+                .ok()
+                .map(|i| format!("seed {s}: {} / {}", i.damaged_shear, i.damaged_moment))
+        })
+        .collect();
+    if !counts.is_empty() {
+        d.push_str(&format!(
+            "; contacts with D ≥ 0.5 in shear spans / constant-moment region: {}",
+            counts.join(", ")
+        ));
+    }
+    let c = Check::new(
+        SECTION,
+        &format!("{name}: crack opening in the shear spans / in the span"),
+        "",
+        Target::AtLeast(MIN_SHEAR_SHARE),
+        "§3.2, Fig. 13(b): diagonal crack in a shear span (criterion ours)",
+        m,
+    )
+    .with_detail(d)
+    .with_commands(commands.clone());
+    why.extend(why_crack(&c));
+    out.push(c);
+    let angle: Vec<(u64, Result<f64, String>)> = ind
+        .iter()
+        .map(|(s, i)| {
+            let a = i.as_ref().map_err(Clone::clone).and_then(|i| {
+                i.inclination_deg
+                    .ok_or_else(|| "too few open contacts".to_string())
+            });
+            (*s, a)
+        })
+        .collect();
+    let (m, d) = aggregate(&angle, "°", 1);
+    let c = Check::new(
+        SECTION,
+        &format!("{name}: inclination of the main shear-span crack"),
+        "°",
+        Target::Between(DIAGONAL_DEG.0, DIAGONAL_DEG.1),
+        "§3.2: diagonal (en échelon) crack from the load plate to the support (band ours)",
+        m,
+    )
+    .with_detail(d)
+    .with_commands(commands);
+    why.extend(why_crack(&c));
+    out.push(c);
+    (out, why, v_mean)
+}
+
+/// Why a crack indicator is missing or missed.
+fn why_crack(c: &Check) -> Option<Why> {
+    match &c.verdict {
+        Verdict::NoData(r) => Some(Why::new(c, &format!("No final crack pattern to read: {r}."))),
+        Verdict::Miss => Some(Why::new(
+            c,
+            "The widest cracks of the final state are not a diagonal crack in a shear span: the failure was flexural \
+             (cracks in the constant-moment region) or the run ended before the diagonal crack opened.",
+        )),
+        _ => None,
+    }
+}
+
+/// Size-effect checks: the nominal strength must fall from each size to the next larger one.
+pub fn size_checks(v: &[(f64, Option<f64>)], commands: &[String]) -> Vec<Check> {
+    let mut out = Vec::new();
+    for w in v.windows(2) {
+        let ((d0, v0), (d1, v1)) = (w[0], w[1]);
+        let m = match (v0, v1) {
+            (Some(a), Some(b)) if a > 0.0 => Measured::Value(b / a),
+            _ => Measured::Missing(format!("no mean nominal strength for d = {d0} or {d1} mm")),
+        };
+        out.push(
+            Check::new(
+                SECTION,
+                &format!("size effect: v(d = {d1}) / v(d = {d0})"),
+                "",
+                Target::Below(1.0),
+                "§3.2: the size effect on diagonal shear (v falls with d)",
+                m,
+            )
+            .with_commands(commands.to_vec()),
+        );
+    }
+    out
+}

@@ -1,0 +1,172 @@
+//! The analysis of finished runs on synthetic curves (no solver): the Bosco checks against
+//! Table 2, the brittle/ductile verdicts, the K = 5 comparison, and NO DATA for a run that
+//! stopped before its peak.
+
+use rcdem::record::StepRecord;
+use rcdem::scenario::Scenario;
+use rcdem::validate::cases::{bosco_cases, Case};
+use rcdem::validate::check::Verdict;
+use rcdem::validate::readback::RunSummary;
+use rcdem::validate::reference::References;
+use rcdem::validate::runs::SeedRun;
+use rcdem::validate::{analyse, ValidationReport};
+use std::path::{Path, PathBuf};
+
+fn curve(points: &[(f64, f64)]) -> Vec<StepRecord> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, &(d, p))| StepRecord {
+            step: k + 1,
+            deflection_mm: d,
+            load_kn: p,
+            ..StepRecord::default()
+        })
+        .collect()
+}
+
+fn seed_run(case: &Case, seed: u64, points: &[(f64, f64)], completed: bool) -> SeedRun {
+    let mut s = Scenario::load(&case.scenario).unwrap();
+    s.seed = seed;
+    SeedRun {
+        case_id: case.id.clone(),
+        seed,
+        dir: PathBuf::from(format!("/nonexistent/{}/seed{seed}", case.id)),
+        command: format!(
+            "rcdem run {} --seed {seed} --out x",
+            case.scenario.display()
+        ),
+        scenario: Some(s),
+        summary: Some(RunSummary {
+            completed,
+            stop_reason: if completed {
+                "max deflection reached".into()
+            } else {
+                "max_steps reached".into()
+            },
+            ..RunSummary::default()
+        }),
+        records: curve(points),
+        error: None,
+        reused: false,
+    }
+}
+
+fn report(tag: &str, cases: &[Case], runs: &[SeedRun]) -> ValidationReport {
+    let refs = References::load(Path::new("validation/reference")).unwrap();
+    let out = std::env::temp_dir().join(format!(
+        "rcdem-validate-analysis-{tag}-{}",
+        std::process::id()
+    ));
+    let r = analyse(cases, runs, &refs, &out).unwrap();
+    let _ = std::fs::remove_dir_all(&out);
+    r
+}
+
+fn verdict(r: &ValidationReport, quantity: &str) -> Verdict {
+    r.checks
+        .iter()
+        .find(|c| c.quantity == quantity)
+        .unwrap_or_else(|| {
+            panic!(
+                "no {quantity} in {:#?}",
+                r.checks.iter().map(|c| &c.quantity).collect::<Vec<_>>()
+            )
+        })
+        .verdict
+        .clone()
+}
+
+#[test]
+fn bosco_peaks_ductility_and_bond_against_table_2() {
+    let cases = bosco_cases();
+    let get = |id: &str| cases.iter().find(|c| c.id == id).unwrap().clone();
+    let (ae4, ae8, ae8_k5) = (get("ae4"), get("ae8"), get("ae8_k5"));
+    // AE4: cracks at 12.0 / 11.6 kN (mean 11.8: within 10 % of 11.7 and 15 % of 11.8), brittle
+    let ae4_curve = |p: f64| vec![(0.13, p), (0.15, 0.5 * p), (0.6, 0.4 * p), (2.0, 0.3 * p)];
+    // AE8: cracks at 14 kN, the bar carries 26.5 / 27.5 kN at 2 mm: ductile; K = 5 higher at 1 mm
+    let ae8_curve =
+        |p: f64, k: f64| vec![(0.15, 14.0), (0.16, 11.0), (1.0, k * (p - 1.0)), (2.0, p)];
+    let runs = vec![
+        seed_run(&ae4, 1, &ae4_curve(12.0), true),
+        seed_run(&ae4, 2, &ae4_curve(11.6), true),
+        seed_run(&ae8, 1, &ae8_curve(26.5, 1.0), true),
+        seed_run(&ae8, 2, &ae8_curve(27.5, 1.0), true),
+        seed_run(&ae8_k5, 1, &ae8_curve(30.0, 1.05), true),
+        seed_run(&ae8_k5, 2, &ae8_curve(30.6, 1.05), true),
+    ];
+    let r = report("bosco", &[ae4, ae8, ae8_k5], &runs);
+    assert_eq!(
+        verdict(&r, "AE4, K = 0.001: peak load vs the paper's model"),
+        Verdict::Pass
+    );
+    assert_eq!(
+        verdict(&r, "AE4, K = 0.001: peak load vs the test"),
+        Verdict::Pass
+    );
+    assert_eq!(
+        verdict(&r, "AE4, K = 0.001: final load / cracking load (brittle)"),
+        Verdict::Pass
+    );
+    // AE8 mean peak 27.0: on the paper's model, 4.9 % under the test
+    assert_eq!(
+        verdict(&r, "AE8, K = 0.001: peak load vs the paper's model"),
+        Verdict::Pass
+    );
+    assert_eq!(
+        verdict(&r, "AE8, K = 0.001: final load / cracking load (ductile)"),
+        Verdict::Pass
+    );
+    // K = 5: 30.3 on average, the paper's 30.3
+    assert_eq!(
+        verdict(&r, "AE8, K = 5: peak load vs the paper's model"),
+        Verdict::Pass
+    );
+    assert_eq!(
+        verdict(&r, "AE8: K = 5 over K = 0.001 after cracking"),
+        Verdict::Pass
+    );
+    let bond = r
+        .checks
+        .iter()
+        .find(|c| c.quantity == "AE8: K = 5 over K = 0.001 after cracking")
+        .unwrap();
+    // loads at 1 mm: K = 0.001 mean 26.0, K = 5 mean 1.05 × 29.3
+    let ratio = bond.measured.value().unwrap();
+    assert!((ratio - 1.05 * 29.3 / 26.0).abs() < 1e-9, "{ratio}");
+}
+
+#[test]
+fn a_run_stopped_on_a_rising_load_has_no_peak_and_a_wrong_class_is_a_miss() {
+    let cases = bosco_cases();
+    let ae0 = cases.iter().find(|c| c.id == "ae0").unwrap().clone();
+    let runs = vec![
+        // still rising when it stopped, not completed: no peak
+        seed_run(&ae0, 1, &[(0.1, 10.0), (0.15, 13.2), (0.16, 13.21)], false),
+        // a plain beam that keeps its load (ductile) contradicts the paper: MISS
+        seed_run(&ae0, 2, &[(0.1, 11.0), (0.2, 11.2), (2.0, 11.3)], true),
+    ];
+    let r = report("ae0", std::slice::from_ref(&ae0), &runs);
+    let peak = r
+        .checks
+        .iter()
+        .find(|c| c.quantity == "AE0, K = 0.001: peak load vs the paper's model")
+        .unwrap();
+    // seed 1 is left out; seed 2's 11.3 kN is within 10 % of 11.5
+    assert_eq!(peak.verdict, Verdict::Pass);
+    assert!(
+        peak.detail.contains(
+            "no data for seed 1: the run stopped while the load was still at its maximum"
+        ),
+        "{}",
+        peak.detail
+    );
+    assert_eq!(
+        verdict(&r, "AE0, K = 0.001: final load / cracking load (brittle)"),
+        Verdict::Miss
+    );
+    assert!(r
+        .whys
+        .iter()
+        .any(|w| w.quantity.starts_with("AE0, K = 0.001: final load")));
+}

@@ -1,0 +1,132 @@
+//! Numbers read off synthetic load–deflection curves and crack states, against hand-computed
+//! values: load at a deflection, work (trapezoids), cracking load, ductility ratio, the
+//! calibration unit conversions, beam theory, and the crack indicators of the shear beams.
+
+use rcdem::record::StepRecord;
+use rcdem::validate::bosco::beam_stiffness;
+use rcdem::validate::calibration::{fracture_energy_n_per_m, modulus_gpa, stress_mpa};
+use rcdem::validate::elastic::poisson;
+use rcdem::validate::metrics::{
+    cracking_load, ductility_ratio, load_at_deflection, max_deflection, peak, work_up_to,
+};
+use rcdem::validate::readback::ContactState;
+use rcdem::validate::shear::{crack_indicators, nominal_shear_mpa, principal_inclination, regions};
+
+fn curve(points: &[(f64, f64)]) -> Vec<StepRecord> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, &(d, p))| StepRecord {
+            step: k + 1,
+            deflection_mm: d,
+            load_kn: p,
+            ..StepRecord::default()
+        })
+        .collect()
+}
+
+#[test]
+fn load_and_work_along_a_path_with_a_snap_back() {
+    // rise to 10 kN at 0.1 mm, snap back to 0.09 mm at 6 kN, then on to 4 kN at 0.5 mm
+    let r = curve(&[(0.1, 10.0), (0.09, 6.0), (0.5, 4.0)]);
+    assert_eq!(peak(&r), Some((10.0, 0.1)));
+    assert!((load_at_deflection(&r, 0.05).unwrap() - 5.0).abs() < 1e-12);
+    // 0.3 mm is reached on the last segment: 6 + (0.21/0.41)(4 − 6)
+    let p = load_at_deflection(&r, 0.3).unwrap();
+    assert!((p - (6.0 - 2.0 * 0.21 / 0.41)).abs() < 1e-12, "{p}");
+    assert_eq!(load_at_deflection(&r, 0.6), None);
+    // work to 0.1 mm: the triangle 0.5 · 10 · 0.1 = 0.5 J
+    assert!((work_up_to(&r, 0.1).unwrap() - 0.5).abs() < 1e-12);
+    // to 0.5 mm: 0.5 − 0.5 (10 + 6) 0.01 + 0.5 (6 + 4) 0.41 = 0.5 − 0.08 + 2.05
+    assert!((work_up_to(&r, 0.5).unwrap() - 2.47).abs() < 1e-12);
+    assert_eq!(max_deflection(&r), 0.5);
+}
+
+#[test]
+fn brittle_and_ductile_curves_are_told_apart() {
+    // brittle: cracks at 12 kN, falls to 1 kN
+    let brittle = curve(&[(0.1, 12.0), (0.12, 8.0), (0.2, 3.0), (0.3, 1.0)]);
+    assert_eq!(cracking_load(&brittle), Some(12.0));
+    assert!((ductility_ratio(&brittle).unwrap() - 1.0 / 12.0).abs() < 1e-12);
+    // ductile: cracks at 12 kN, drops to 9, the bar carries 20 kN at 2 mm
+    let ductile = curve(&[(0.1, 12.0), (0.11, 9.0), (1.0, 18.0), (2.0, 20.0)]);
+    assert_eq!(cracking_load(&ductile), Some(12.0));
+    assert!((ductility_ratio(&ductile).unwrap() - 20.0 / 12.0).abs() < 1e-12);
+    // no drop of 10 %: the peak is the reference, a hardening curve ends at ratio 1
+    let hardening = curve(&[(0.1, 12.0), (0.2, 11.5), (1.0, 14.0)]);
+    assert_eq!(cracking_load(&hardening), None);
+    assert_eq!(ductility_ratio(&hardening), Some(1.0));
+}
+
+#[test]
+fn calibration_conversions() {
+    // 98.56 kN over 160 × 150 mm = 4.107 MPa
+    assert!((stress_mpa(98.56, 160.0, 150.0) - 4.10667).abs() < 1e-4);
+    // 4578.6 kN/mm on a 160 mm high block: 4578.6e3 · 160 / 24000 MPa = 30.52 GPa
+    assert!((modulus_gpa(4578.6, 160.0, 160.0, 150.0) - 30.524).abs() < 1e-3);
+    // 0.0024 J over 0.16 × 0.15 m² = 0.1 N/m
+    assert!((fracture_energy_n_per_m(0.0024, 160.0, 150.0) - 0.1).abs() < 1e-12);
+    assert!((poisson(-0.19e-4, 1e-4) - 0.19).abs() < 1e-12);
+}
+
+#[test]
+fn beam_theory_of_the_bosco_beam() {
+    // mechanics.md §8.3: E 34.2 GPa, ν 0.19, S 600, h 100, b 150 → ≈ 88 kN/mm (95 bending only)
+    let k = beam_stiffness(34_200.0, 0.19, 600.0, 100.0, 150.0) / 1e3;
+    assert!((k - 88.0).abs() < 1.5, "{k}");
+    let bending = 48.0 * 34_200.0 * 150.0 * 100.0_f64.powi(3) / 12.0 / 600.0_f64.powi(3) / 1e3;
+    assert!((bending - 95.0).abs() < 0.5, "{bending}");
+}
+
+#[test]
+fn principal_axis_of_points_on_lines() {
+    let line = |angle: f64| -> Vec<([f64; 2], f64)> {
+        let (c, s) = (angle.to_radians().cos(), angle.to_radians().sin());
+        (0..10)
+            .map(|k| ([10.0 + c * k as f64, 5.0 + s * k as f64], 1.0 + k as f64))
+            .collect()
+    };
+    for a in [0.0, 30.0, 45.0, 90.0] {
+        let got = principal_inclination(&line(a)).unwrap();
+        assert!((got - a).abs() < 1e-9, "{a}: {got}");
+    }
+    // a line falling to the right has the same inclination
+    assert!((principal_inclination(&line(-40.0)).unwrap() - 40.0).abs() < 1e-9);
+    assert_eq!(principal_inclination(&line(10.0)[..1]), None);
+}
+
+#[test]
+fn a_diagonal_crack_in_a_shear_span_is_recognised() {
+    // beam 365.76 long, span 284.48, load spacing 40.64: shear spans [40.64, 162.56], [203.2, 325.12]
+    let r = regions(365.76, 284.48, 40.64);
+    assert!((r[0].0 - 40.64).abs() < 1e-9 && (r[0].1 - 162.56).abs() < 1e-9);
+    assert!((r[2].0 - 203.2).abs() < 1e-9 && (r[2].1 - 325.12).abs() < 1e-9);
+    let c = |x: f64, y: f64, opening: f64| ContactState {
+        x: [x, y],
+        damage: 1.0,
+        opening,
+    };
+    // a 35° crack in the right shear span, wide; a narrow vertical flexural crack at mid-span
+    let mut contacts: Vec<ContactState> = (0..20)
+        .map(|k| {
+            let t = k as f64 * 2.0;
+            c(
+                230.0 + t * 35.0_f64.to_radians().cos(),
+                5.0 + t * 35.0_f64.to_radians().sin(),
+                0.05,
+            )
+        })
+        .collect();
+    contacts.extend((0..10).map(|k| c(182.88, 2.0 + 3.0 * k as f64, 0.01)));
+    contacts.push(c(100.0, 20.0, 0.0)); // uncracked contact in the other span
+    let ind = crack_indicators(&contacts, &r).unwrap();
+    assert!(
+        (ind.shear_share - 1.0 / 1.1).abs() < 1e-12,
+        "{}",
+        ind.shear_share
+    );
+    assert!((ind.inclination_deg.unwrap() - 35.0).abs() < 1e-6);
+    assert_eq!((ind.damaged_shear, ind.damaged_moment), (21, 10));
+    // v = (P/2)/(b d): 6.6 kN on 38.1 × 40.64 mm → 2.131 MPa
+    assert!((nominal_shear_mpa(6.6, 38.1, 40.64) - 2.1313).abs() < 1e-3);
+}

@@ -1,0 +1,83 @@
+//! Reading a run folder back: `curve.csv` as written by the record writer, and the contacts of
+//! the last ParaView frame as written by the vtu writer (small notched beam of tests/data).
+
+use rcdem::interaction::Kind;
+use rcdem::output::vtk::VtkSeries;
+use rcdem::record::{CurveWriter, StepRecord};
+use rcdem::scenario::Scenario;
+use rcdem::validate::readback::{last_contacts_file, read_contacts, read_curve};
+use std::path::Path;
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("rcdem-validate-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn curve_rows_come_back_as_written() {
+    let d = tmp("curve");
+    let path = d.join("curve.csv");
+    let mut w = CurveWriter::create(&path).unwrap();
+    let rows: Vec<StepRecord> = (1..=3)
+        .map(|k| StepRecord {
+            step: k,
+            control: "cmod".into(),
+            load_kn: 1.5 * k as f64,
+            deflection_mm: 0.01 * k as f64,
+            dissipated_j: 1e-3 * k as f64,
+            damaged_contacts: 2 * k,
+            snap_back: (k == 2) as u8,
+            step_size: 1e-4,
+            ..StepRecord::default()
+        })
+        .collect();
+    for r in &rows {
+        w.push(r).unwrap();
+    }
+    drop(w);
+    let back = read_curve(&path).unwrap();
+    assert_eq!(back.len(), 3);
+    for (a, b) in rows.iter().zip(&back) {
+        assert_eq!(
+            (a.step, &a.control, a.damaged_contacts, a.snap_back),
+            (b.step, &b.control, b.damaged_contacts, b.snap_back)
+        );
+        assert_eq!(
+            (a.load_kn, a.deflection_mm, a.dissipated_j, a.step_size),
+            (b.load_kn, b.deflection_mm, b.dissipated_j, b.step_size)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn the_last_contacts_frame_gives_every_particle_contact() {
+    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
+    let (_, _, model) = rcdem::job::prepare(&s).unwrap();
+    let d = tmp("vtu");
+    let mut series = VtkSeries::new(&d).unwrap();
+    let u = vec![0.0; model.n_eq()];
+    series.write(3, 0.5, &model, &u).unwrap();
+    series.write(12, 1.0, &model, &u).unwrap();
+    let last = last_contacts_file(&d).unwrap();
+    assert!(last.ends_with("contacts_000012.vtu"), "{}", last.display());
+    let contacts = read_contacts(&last).unwrap();
+    let pp: Vec<_> = model
+        .interactions
+        .iter()
+        .filter(|i| i.kind == Kind::ParticleParticle)
+        .collect();
+    assert_eq!(contacts.len(), pp.len());
+    // positions are the midpoints of the two centres (no displacement), nothing is damaged yet
+    for (c, i) in contacts.iter().zip(&pp) {
+        let (a, b) = (&model.bodies[i.a], &model.bodies[i.b]);
+        assert!(
+            (c.x[0] - 0.5 * (a.x[0] + b.x[0])).abs() < 1e-9
+                && (c.x[1] - 0.5 * (a.x[1] + b.x[1])).abs() < 1e-9
+        );
+        assert_eq!((c.damage, c.opening), (0.0, 0.0));
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
