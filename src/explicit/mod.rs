@@ -488,6 +488,7 @@ pub fn run_with_report(
             kinetic_j: relaxed.peak_kinetic * 1e-3,
             step_size: size,
             loose: (!relaxed.converged) as u8,
+            damped_j: 0.0,
         };
         if std::env::var_os("RCDEM_TRACE").is_some() {
             eprintln!(

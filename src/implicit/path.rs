@@ -46,6 +46,8 @@ pub struct Settings {
     pub step_cap: Option<f64>,
     /// Steps a fallback control is kept before the base control (CMOD) is tried again.
     pub fallback_steps: usize,
+    /// Under `auto`, cross a snap-through that no control can follow by a dynamic jump.
+    pub snap_through: bool,
     /// Parallelism of the factorization.
     pub par: Par,
 }
@@ -71,6 +73,7 @@ impl Default for Settings {
             second_step_ratio: 0.05,
             step_cap: None,
             fallback_steps: 5,
+            snap_through: true,
             par: Par::Seq,
         }
     }
@@ -505,6 +508,45 @@ impl<'a> State<'a> {
         accepted
     }
 
+    /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
+    /// model relaxed by the explicit scheme (Eq. 8 masses, Cundall damping; SPEC §6), the laws
+    /// committed whenever a damage has grown by 0.05, to the next static equilibrium. Returns the
+    /// cycles; the model is left at the new state (committed by the caller).
+    fn snap_through(&mut self, push: f64, peak: f64) -> Result<usize, String> {
+        use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, DampingSign, Dynamics};
+        let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
+        let mut dy = Dynamics::new(self.model, &loading.equations());
+        dy.u.copy_from_slice(&self.u);
+        let defl = self.model.deflection.value(&self.u);
+        loading.apply(defl + push, &mut dy.u);
+        dy.f_ext.copy_from_slice(&self.model.dead_load);
+        self.evaluate_current(false);
+        dy.set_masses(self.model, &MassScaling::default(), 1.0);
+        let stop = relax::Stop {
+            tolerance: 1e-5,
+            max_cycles: 400_000,
+            peak,
+            force_scale: self.f_scale,
+            moment_arm: self.model.mean_radius,
+            divergence: 1e6,
+            sub_commit: Some(0.05),
+            stall_cycles: 50_000,
+        };
+        let damping = Damping::Local { alpha: 0.8, sign: DampingSign::Trial };
+        let r = relax::relax(self.model, &mut dy, &damping, Some(&loading), &stop);
+        if !r.converged || r.diverged {
+            return Err(format!(
+                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
+                r.ratio, r.cycles
+            ));
+        }
+        self.u.copy_from_slice(&dy.u);
+        self.lam = r.load;
+        self.evaluate_current(false);
+        self.factored_at = None;
+        Ok(r.cycles)
+    }
+
     /// Equilibrium under the dead load alone (λ = 0), committed as the starting state.
     fn settle_dead_load(&mut self) -> Result<(), SolverError> {
         let n = self.n;
@@ -571,7 +613,7 @@ impl<'a> State<'a> {
             .iter()
             .map(|i| i.trial.dissipated())
             .sum();
-        let total_error = w - stored - dissipated;
+        let total_error = w - stored - dissipated - audit.damped;
         let step_error = total_error - audit.error;
         if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs()
             || total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs()
@@ -626,6 +668,9 @@ const LOOSE_FACTOR: f64 = 100.0;
 /// another crack (branch selection, `State::localize`).
 const LOCALIZATION_RADIUS: f64 = 4.0;
 
+/// Steps over which a path that has not moved counts as crawling (then a dynamic jump is taken).
+const CRAWL_STEPS: usize = 30;
+
 /// A step is abandoned when its residual has not improved for this many iterations.
 const STAGNATION_ITERATIONS: usize = 40;
 
@@ -644,8 +689,10 @@ const MAX_DISPLACEMENT_FRACTION: f64 = 0.05;
 struct Audit {
     /// External work so far.
     work: f64,
-    /// `W − E − D` so far.
+    /// `W − E − D − L` so far.
     error: f64,
+    /// Energy taken by the damping of dynamic jumps so far, L.
+    damped: f64,
 }
 
 /// Load per unit `f̂` at which the first interaction starts to damage, slip or yield along
@@ -779,12 +826,16 @@ pub fn run(
     let mut audit = Audit {
         work: w_ext,
         error: 0.0,
+        damped: 0.0,
     };
+    let mut damped = 0.0f64;
+    // (load, deflection) after each accepted step since the last jump
+    let mut history: Vec<(f64, f64)> = Vec::new();
     let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
     let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
     let mut rising = 0usize;
     let mut back_to_base = 0usize;
-    let mut deflection_peak = 0.0;
+    let mut deflection_peak = 0.0f64;
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
@@ -843,11 +894,31 @@ pub fn run(
         }
         let mut last_reason = String::new();
         let mut accepted = None;
+        // crawling: the path has not moved over the last CRAWL_STEPS steps (the steps collapsed
+        // at an instability no control follows): take the dynamic jump at once
+        let crawling = auto
+            && settings.snap_through
+            && history.len() >= CRAWL_STEPS
+            && {
+                let (l_old, d_old) = history[history.len() - CRAWL_STEPS];
+                (st.lam - l_old).abs() < 2e-3 * st.peak
+                    && (st.model.deflection.value(&u0) - d_old).abs() < 2e-3 * deflection_peak.abs()
+            };
+        if crawling {
+            last_reason = format!("the path crawled over the last {CRAWL_STEPS} steps");
+            history.clear();
+        }
         // the step's own control is halved twice before the others are tried
-        let mut attempts: Vec<(ControlKind, f64, usize)> = (0..OWN_HALVINGS
-            .min(settings.max_halvings + 1))
-            .map(|l| (kind_this, dtau, l))
-            .collect();
+        let mut attempts: Vec<(ControlKind, f64, usize)> = if crawling {
+            Vec::new()
+        } else {
+            (0..OWN_HALVINGS.min(settings.max_halvings + 1))
+                .map(|l| (kind_this, dtau, l))
+                .collect()
+        };
+        if crawling {
+            candidates.clear();
+        }
         for level in 0..=settings.max_halvings {
             for &(kind, size0) in &candidates {
                 if kind == kind_this && level < OWN_HALVINGS {
@@ -916,10 +987,39 @@ pub fn run(
                 }
             }
         }
-        let Some((conv, used_kind, used_size)) = accepted else {
-            let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
-            failure = Some(no_convergence(step, lam0, &st, &u0, &last_reason, &tried));
-            break 'steps;
+        let mut jumped = false;
+        let (conv, used_kind, used_size) = match accepted {
+            Some(a) => a,
+            None if auto && settings.snap_through => {
+                // every control failed: the structure snaps through under all of them. Push the
+                // loading plate and relax dynamically to the next equilibrium (SPEC §5: "fail or
+                // jump"); the energy the damping takes is booked separately.
+                let push = positive(last_incr[0], 0.0).max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
+                let peak = st.peak;
+                match st.snap_through(push, peak) {
+                    Ok(cycles) => {
+                        jumped = true;
+                        if std::env::var_os("RCDEM_TRACE").is_some() {
+                            eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
+                        }
+                        (Converged { iterations: cycles, residual: 0.0, loose: false }, ControlKind::LoadPoint, push)
+                    }
+                    Err(reason) => {
+                        st.model.rollback();
+                        st.u.copy_from_slice(&u0);
+                        st.lam = lam0;
+                        let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
+                        let why = format!("{last_reason}; dynamic jump failed: {reason}");
+                        failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));
+                        break 'steps;
+                    }
+                }
+            }
+            None => {
+                let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
+                failure = Some(no_convergence(step, lam0, &st, &u0, &last_reason, &tried));
+                break 'steps;
+            }
         };
         // accept
         let d_before: f64 = st.model.dissipated().iter().sum();
@@ -948,6 +1048,11 @@ pub fn run(
             d_step.max(0.0),
             0.0,
         ];
+        if jumped {
+            history.clear();
+        } else {
+            history.push((st.lam, defl));
+        }
         let new_peak = st.lam > st.peak;
         if new_peak {
             st.peak = st.lam;
@@ -959,18 +1064,27 @@ pub fn run(
             _ => used_size > 0.0,
         };
         let snap = defl < defl0 && st.lam < lam0 && control_grew;
+        if jumped {
+            // the work not found as stored or dissipated energy went into the damping
+            damped = w_ext - stored - dissipated;
+        }
         let energy_error = if w_ext.abs() > 0.0 {
-            (w_ext - stored - dissipated) / w_ext
+            (w_ext - stored - dissipated - damped) / w_ext
         } else {
             0.0
         };
         audit = Audit {
             work: w_ext,
-            error: w_ext - stored - dissipated,
+            error: w_ext - stored - dissipated - damped,
+            damped,
         };
         let rec = StepRecord {
             step,
-            control: used_kind.name().to_string(),
+            control: if jumped {
+                "jump".to_string()
+            } else {
+                used_kind.name().to_string()
+            },
             load_kn: st.lam * 1e-3,
             deflection_mm: defl,
             cmod_mm: cmod,
@@ -988,6 +1102,7 @@ pub fn run(
             kinetic_j: 0.0,
             step_size: used_size,
             loose: conv.loose as u8,
+            damped_j: damped * 1e-3,
         };
         if std::env::var_os("RCDEM_TRACE").is_some() {
             eprintln!(

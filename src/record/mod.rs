@@ -38,6 +38,8 @@ pub struct StepRecord {
     pub step_size: f64,
     /// 1 when the step was accepted with a residual that stagnated within 100× the tolerance.
     pub loose: u8,
+    /// Energy taken by the damping of dynamic jumps so far (implicit `jump` steps), J.
+    pub damped_j: f64,
 }
 
 /// Writes `curve.csv` row by row, flushing each row.
