@@ -85,6 +85,8 @@ fn synthetic() -> ValidationReport {
             peak_kn: Some(98.56),
             wall_s: Some(27.8),
             reused: false,
+            jumps: 2,
+            damped_j: 0.25,
         }],
         figures: vec![Figure {
             section: "Calibration — Table 1".into(),

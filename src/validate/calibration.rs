@@ -236,7 +236,22 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
         if let Some(g_ref) = macro_value(rows, "G_t") {
             let g: Vec<(u64, Result<f64, String>)> =
                 runs.iter().map(|r| (r.seed, fracture_energy(r))).collect();
-            let (m, d) = aggregate(&g, "N/m", 1);
+            let (m, mut d) = aggregate(&g, "N/m", 1);
+            let jumped: Vec<String> = runs
+                .iter()
+                .filter_map(|r| {
+                    let (n, e) = super::metrics::jumps(&r.records);
+                    (n > 0).then(|| {
+                        format!(
+                            "seed {}: {n} dynamic jump step(s), damping took {e:.3} J (not in G_t)",
+                            r.seed
+                        )
+                    })
+                })
+                .collect();
+            if !jumped.is_empty() {
+                d.push_str(&format!("; {}", jumped.join("; ")));
+            }
             let c = Check::new(
                 &section,
                 "G_t = dissipated energy / (b t)",

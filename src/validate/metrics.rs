@@ -108,3 +108,12 @@ pub fn final_fraction_of_peak(records: &[StepRecord]) -> Option<f64> {
         None
     }
 }
+
+/// Control name of the steps crossed by a dynamic jump.
+pub const JUMP: &str = "jump";
+
+/// Number of dynamic-jump steps and the energy their damping took (J, at the last record).
+pub fn jumps(records: &[StepRecord]) -> (usize, f64) {
+    let n = records.iter().filter(|r| r.control == JUMP).count();
+    (n, records.last().map(|r| r.damped_j).unwrap_or(0.0))
+}

@@ -175,6 +175,9 @@ pub struct RunRow {
     pub wall_s: Option<f64>,
     /// Read back from an earlier validation (`reuse`), not run by this one.
     pub reused: bool,
+    /// Steps crossed by a dynamic jump, and the energy their damping took (J).
+    pub jumps: usize,
+    pub damped_j: f64,
 }
 
 impl RunRow {
@@ -190,6 +193,8 @@ impl RunRow {
             peak_kn: r.peak_kn(),
             wall_s: r.summary.as_ref().map(|s| s.wall_s),
             reused: r.reused,
+            jumps: metrics::jumps(&r.records).0,
+            damped_j: metrics::jumps(&r.records).1,
         }
     }
 }

@@ -63,6 +63,9 @@ struct CurveRow {
     iterations: usize,
     snap_back: u8,
     step_size: f64,
+    /// Written since the dynamic jumps; absent (0) in older curves.
+    #[serde(default)]
+    damped_j: f64,
 }
 
 /// Read `curve.csv` into step records (columns not in the file stay at their defaults).
@@ -85,6 +88,7 @@ pub fn read_curve(path: &Path) -> Result<Vec<StepRecord>, ReadError> {
             iterations: r.iterations,
             snap_back: r.snap_back,
             step_size: r.step_size,
+            damped_j: r.damped_j,
             ..StepRecord::default()
         });
     }

@@ -262,16 +262,23 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
         }
         s.push('\n');
     }
-    s.push_str("## Runs\n\n| case | seed | completed | status | steps | peak (kN) | wall (s) | command |\n");
-    s.push_str("|---|---|---|---|---|---|---|---|\n");
+    s.push_str(
+        "## Runs\n\n| case | seed | completed | status | steps | jumps (damping J) | peak (kN) | wall (s) | command |\n",
+    );
+    s.push_str("|---|---|---|---|---|---|---|---|---|\n");
     for x in &r.runs {
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | `{}` |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | `{}` |\n",
             x.case_id,
             x.seed,
             x.completed,
             cell(&x.status),
             x.steps,
+            if x.jumps == 0 {
+                "0".to_string()
+            } else {
+                format!("{} ({:.3})", x.jumps, x.damped_j)
+            },
             x.peak_kn
                 .map(|p| fmt_num(p, 4))
                 .unwrap_or_else(|| "—".into()),
