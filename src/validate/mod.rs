@@ -304,6 +304,8 @@ pub fn run_cases(
     if seeds.is_empty() {
         return Err(ValidateError::NoSeeds);
     }
+    // the tree the runs are made with (before a long validation, not after it)
+    let revision = revision(&opts.root);
     let refs = References::load(&opts.root.join(&opts.reference_dir))?;
     std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
     let progress = opts.progress.as_deref();
@@ -346,7 +348,7 @@ pub fn run_cases(
     report.seeds = seeds;
     report.report_path = opts.report_path.clone();
     report.wall_s = start.elapsed().as_secs_f64();
-    report.revision = revision(&opts.root);
+    report.revision = revision;
     report::write(&opts.report_path, &report)?;
     Ok(report)
 }

@@ -203,7 +203,8 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
     ));
     if reused > 0 {
         s.push_str(&format!(
-            "; {reused} of the {} runs were read back from the run folders of an earlier validation rather than run again",
+            "; {reused} of the {} runs were read back from the run folders of an earlier validation rather than \
+             run again (the source tree named above is the one that wrote this report)",
             r.runs.len()
         ));
     }
