@@ -4,7 +4,7 @@ use std::path::PathBuf;
 /// A scenario file that cannot be used: names the file, the field, the value and what is allowed.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
-    #[error("{path}: cannot read the file: {source}")]
+    #[error("{path}: cannot read the file")]
     Io {
         path: PathBuf,
         source: std::io::Error,

@@ -25,7 +25,8 @@ pub enum JobError {
     Model(#[from] ModelError),
     #[error(transparent)]
     Solver(#[from] SolverError),
-    #[error("{path}: {source}")]
+    /// The cause is the error's source (printed by the CLI's error chain).
+    #[error("{path}")]
     Io {
         path: PathBuf,
         source: std::io::Error,
