@@ -1,0 +1,100 @@
+//! The command line end to end: a run writes every output file of SPEC §8; bad input exits
+//! non-zero with a message naming the field, never a panic.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn rcdem() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_rcdem"))
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rcdem-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn run_writes_every_output_file() {
+    let out = temp_dir("run");
+    let status = rcdem()
+        .args([
+            "run",
+            "tests/data/notched_beam_small.toml",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    for f in [
+        "curve.csv",
+        "summary.json",
+        "curve.svg",
+        "cracks.svg",
+        "packing.csv",
+        "packing.json",
+        "packing.svg",
+        "vtk/series.pvd",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["completed"], true);
+    assert!(summary["peak_load_kn"].as_f64().unwrap() > 0.0);
+    let curve = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+    let header = curve.lines().next().unwrap();
+    for col in [
+        "step",
+        "control",
+        "load_kn",
+        "deflection_mm",
+        "cmod_mm",
+        "external_work_j",
+        "stored_j",
+        "dissipated_j",
+        "energy_error",
+        "damaged_contacts",
+        "broken_contacts",
+        "yielded_joints",
+        "iterations",
+        "factorizations",
+        "residual",
+        "snap_back",
+    ] {
+        assert!(header.split(',').any(|c| c == col), "column {col} missing");
+    }
+    assert_eq!(
+        curve.lines().count() - 1,
+        summary["steps"].as_u64().unwrap() as usize
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn bad_scenario_exits_non_zero_naming_the_field() {
+    let dir = temp_dir("bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string("tests/data/notched_beam_small.toml")
+        .unwrap()
+        .replace("poisson = 0.25", "poisson = 0.5");
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, text).unwrap();
+    for cmd in ["check", "run", "generate"] {
+        let o = rcdem().arg(cmd).arg(&path).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{cmd} accepted a Poisson ratio of 0.5");
+        assert!(
+            err.contains("concrete.poisson") && err.contains("0.5"),
+            "{cmd}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{cmd}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
