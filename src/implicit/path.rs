@@ -513,7 +513,9 @@ impl<'a> State<'a> {
     /// committed whenever a damage has grown by 0.05, to the next static equilibrium. Returns the
     /// cycles; the model is left at the new state (committed by the caller).
     fn snap_through(&mut self, push: f64, peak: f64) -> Result<usize, String> {
-        use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, DampingSign, Dynamics};
+        use crate::explicit::{
+            loading::Loading, masses::MassScaling, relax, Damping, DampingSign, Dynamics,
+        };
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
         let mut dy = Dynamics::new(self.model, &loading.equations());
         dy.u.copy_from_slice(&self.u);
@@ -532,7 +534,10 @@ impl<'a> State<'a> {
             sub_commit: Some(0.05),
             stall_cycles: 50_000,
         };
-        let damping = Damping::Local { alpha: 0.8, sign: DampingSign::Trial };
+        let damping = Damping::Local {
+            alpha: 0.8,
+            sign: DampingSign::Trial,
+        };
         let r = relax::relax(self.model, &mut dy, &damping, Some(&loading), &stop);
         if !r.converged || r.diverged {
             return Err(format!(
@@ -896,14 +901,11 @@ pub fn run(
         let mut accepted = None;
         // crawling: the path has not moved over the last CRAWL_STEPS steps (the steps collapsed
         // at an instability no control follows): take the dynamic jump at once
-        let crawling = auto
-            && settings.snap_through
-            && history.len() >= CRAWL_STEPS
-            && {
-                let (l_old, d_old) = history[history.len() - CRAWL_STEPS];
-                (st.lam - l_old).abs() < 2e-3 * st.peak
-                    && (st.model.deflection.value(&u0) - d_old).abs() < 2e-3 * deflection_peak.abs()
-            };
+        let crawling = auto && settings.snap_through && history.len() >= CRAWL_STEPS && {
+            let (l_old, d_old) = history[history.len() - CRAWL_STEPS];
+            (st.lam - l_old).abs() < 2e-3 * st.peak
+                && (st.model.deflection.value(&u0) - d_old).abs() < 2e-3 * deflection_peak.abs()
+        };
         if crawling {
             last_reason = format!("the path crawled over the last {CRAWL_STEPS} steps");
             history.clear();
@@ -994,7 +996,8 @@ pub fn run(
                 // every control failed: the structure snaps through under all of them. Push the
                 // loading plate and relax dynamically to the next equilibrium (SPEC §5: "fail or
                 // jump"); the energy the damping takes is booked separately.
-                let push = positive(last_incr[0], 0.0).max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
+                let push = positive(last_incr[0], 0.0)
+                    .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
                 let peak = st.peak;
                 match st.snap_through(push, peak) {
                     Ok(cycles) => {
@@ -1002,7 +1005,15 @@ pub fn run(
                         if std::env::var_os("RCDEM_TRACE").is_some() {
                             eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
                         }
-                        (Converged { iterations: cycles, residual: 0.0, loose: false }, ControlKind::LoadPoint, push)
+                        (
+                            Converged {
+                                iterations: cycles,
+                                residual: 0.0,
+                                loose: false,
+                            },
+                            ControlKind::LoadPoint,
+                            push,
+                        )
                     }
                     Err(reason) => {
                         st.model.rollback();
