@@ -187,6 +187,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);
+    summary.regularized_bodies = model.regularized_bodies();
     summary.factorizations = outcome.factorizations;
     summary.wall_s = start.elapsed().as_secs_f64();
     if let Some(f) = &outcome.failure {

@@ -138,6 +138,23 @@ impl Model {
         (n > 0).then(|| sum / n as f64)
     }
 
+    /// Bodies whose every interaction can soften and is fully damaged (D ≥ 0.999): they are held
+    /// only by the damage clamp of the matrix (`1 − 1e−6`, SPEC §5 regularization).
+    pub fn regularized_bodies(&self) -> usize {
+        let mut live = vec![false; self.bodies.len()];
+        let mut any = vec![false; self.bodies.len()];
+        for i in &self.interactions {
+            let alive = !i.law.can_damage() || i.committed.damage < 0.999;
+            for b in [i.a, i.b] {
+                any[b] = true;
+                live[b] |= alive;
+            }
+        }
+        (0..self.bodies.len())
+            .filter(|&b| any[b] && !live[b])
+            .count()
+    }
+
     /// Count interactions of a kind.
     pub fn count(&self, kind: Kind) -> usize {
         self.interactions.iter().filter(|i| i.kind == kind).count()

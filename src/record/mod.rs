@@ -86,6 +86,12 @@ pub struct Summary {
     pub snap_back_steps: usize,
     /// Steps accepted with a stagnated residual within 100× the tolerance.
     pub loose_steps: usize,
+    /// Bodies held only by the matrix damage clamp at the end (all their contacts broken).
+    pub regularized_bodies: usize,
+    /// Dynamic jumps taken (implicit) over snap-throughs no control could follow.
+    pub jumps: usize,
+    /// Energy taken by the damping of the jumps (J).
+    pub damped_j: f64,
     pub completed: bool,
     pub stop_reason: String,
     pub wall_s: f64,
@@ -122,6 +128,8 @@ impl Summary {
             .fold(0.0, f64::max);
         self.snap_back_steps = records.iter().filter(|r| r.snap_back == 1).count();
         self.loose_steps = records.iter().filter(|r| r.loose == 1).count();
+        self.jumps = records.iter().filter(|r| r.control == "jump").count();
+        self.damped_j = records.last().map(|r| r.damped_j).unwrap_or(0.0);
         self.rcdem_version = env!("CARGO_PKG_VERSION").to_string();
     }
 
