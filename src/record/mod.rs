@@ -107,7 +107,12 @@ impl Summary {
     /// Peak, deflection at peak, initial stiffness, dissipation and snap-back count from records.
     pub fn fill_from_records(&mut self, records: &[StepRecord]) {
         self.steps = records.len();
-        self.iterations = records.iter().map(|r| r.iterations).sum();
+        // Newton iterations only: a jump's "iterations" are relaxation cycles
+        self.iterations = records
+            .iter()
+            .filter(|r| r.control != "jump")
+            .map(|r| r.iterations)
+            .sum();
         if let Some(p) = records
             .iter()
             .max_by(|a, b| a.load_kn.total_cmp(&b.load_kn))
