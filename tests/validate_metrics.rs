@@ -130,3 +130,49 @@ fn a_diagonal_crack_in_a_shear_span_is_recognised() {
     // v = (P/2)/(b d): 6.6 kN on 38.1 × 40.64 mm → 2.131 MPa
     assert!((nominal_shear_mpa(6.6, 38.1, 40.64) - 2.1313).abs() < 1e-3);
 }
+
+#[test]
+fn stalled_runs_are_recognised() {
+    use rcdem::validate::metrics::{stall, Stall};
+    let rec = |step: usize, d: f64, p: f64, damaged: usize| StepRecord {
+        step,
+        deflection_mm: d,
+        load_kn: p,
+        damaged_contacts: damaged,
+        ..StepRecord::default()
+    };
+    // peak 11 kN at 0.13 mm (step 3), then back to the origin with 19 damaged contacts, wandering
+    let mut r = vec![
+        rec(1, 0.1, 9.0, 0),
+        rec(2, 0.12, 10.5, 10),
+        rec(3, 0.13, 11.0, 18),
+        rec(4, 0.12, 9.0, 19),
+    ];
+    r.extend((5..100).map(|k| rec(k, 0.001 * (k % 7) as f64, 0.1 * (k % 7) as f64, 19)));
+    match stall(&r) {
+        Some(Stall::Unloaded {
+            peak_step: 3,
+            from_step,
+            frozen_steps,
+            damaged: 19,
+        }) => {
+            assert_eq!(from_step, 5);
+            assert_eq!(frozen_steps, 95);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(stall(&r)
+        .unwrap()
+        .to_string()
+        .contains("unloaded elastically"));
+    // a crawl: 300 steps within 0.1 % of 13.2 kN and 0.16 mm
+    let c: Vec<StepRecord> = (1..=300)
+        .map(|k| rec(k, 0.16 + 1e-7 * k as f64, 13.2 + 1e-6 * k as f64, 16))
+        .collect();
+    assert_eq!(stall(&c), Some(Stall::Crawl { steps: 200 }));
+    // a softening curve that went on to 0.5 mm is no stall
+    let s: Vec<StepRecord> = (1..=300)
+        .map(|k| rec(k, 0.002 * k as f64, 10.0 * (-(k as f64) / 50.0).exp(), k))
+        .collect();
+    assert_eq!(stall(&s), None);
+}

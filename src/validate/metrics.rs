@@ -117,3 +117,74 @@ pub fn jumps(records: &[StepRecord]) -> (usize, f64) {
     let n = records.iter().filter(|r| r.control == JUMP).count();
     (n, records.last().map(|r| r.damped_j).unwrap_or(0.0))
 }
+
+/// A pattern of an unfinished path-following run read off its records.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stall {
+    /// After the peak the path went back towards the origin (deflection below half the peak
+    /// deflection from `from_step` on) and stayed there with the damage frozen.
+    Unloaded {
+        peak_step: usize,
+        from_step: usize,
+        frozen_steps: usize,
+        damaged: usize,
+    },
+    /// The last `steps` steps moved the load and the deflection by less than 1 %.
+    Crawl { steps: usize },
+}
+
+impl std::fmt::Display for Stall {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Stall::Unloaded { peak_step, from_step, frozen_steps, damaged } => write!(
+                f,
+                "after the peak (step {peak_step}) the path went back towards the origin (deflection below half \
+                 the peak deflection from step {from_step} on) and stayed there {frozen_steps} steps with the damage \
+                 frozen at {damaged} contacts: the path follower unloaded elastically instead of following the crack"
+            ),
+            Stall::Crawl { steps } => write!(
+                f,
+                "the last {steps} steps moved the load and the deflection by less than 1 %: the path crawled"
+            ),
+        }
+    }
+}
+
+/// The stall pattern of a run, if its records show one.
+pub fn stall(records: &[StepRecord]) -> Option<Stall> {
+    let k = records
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.load_kn.total_cmp(&b.1.load_kn))?
+        .0;
+    let (peak, last) = (&records[k], records.last()?);
+    let half = 0.5 * peak.deflection_mm;
+    if last.deflection_mm < half && last.load_kn < 0.5 * peak.load_kn {
+        let from = k + records[k..].iter().position(|r| r.deflection_mm < half)?;
+        let frozen = records[from..]
+            .iter()
+            .filter(|r| r.damaged_contacts == last.damaged_contacts)
+            .count();
+        if frozen * 2 >= records.len() - from {
+            return Some(Stall::Unloaded {
+                peak_step: peak.step,
+                from_step: records[from].step,
+                frozen_steps: frozen,
+                damaged: last.damaged_contacts,
+            });
+        }
+    }
+    const WINDOW: usize = 200;
+    if records.len() > WINDOW {
+        let w = &records[records.len() - WINDOW..];
+        let spread = |f: &dyn Fn(&StepRecord) -> f64| {
+            let lo = w.iter().map(f).fold(f64::INFINITY, f64::min);
+            let hi = w.iter().map(f).fold(f64::NEG_INFINITY, f64::max);
+            (hi - lo) / hi.abs().max(f64::MIN_POSITIVE)
+        };
+        if spread(&|r| r.load_kn) < 0.01 && spread(&|r| r.deflection_mm) < 0.01 {
+            return Some(Stall::Crawl { steps: WINDOW });
+        }
+    }
+    None
+}

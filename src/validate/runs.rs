@@ -42,8 +42,18 @@ impl SeedRun {
     }
 
     /// How the run ended, for NO DATA reasons and the runs table: `completed = …, stop_reason = …`
-    /// from `summary.json`, or the job's error.
+    /// from `summary.json`, or the job's error; for a run that did not complete, the stall
+    /// pattern of its records if they show one ([`super::metrics::stall`]).
     pub fn status(&self) -> String {
+        let base = self.end();
+        match super::metrics::stall(&self.records) {
+            Some(s) if !self.completed() => format!("{base}; {s}"),
+            _ => base,
+        }
+    }
+
+    /// `completed = …, stop_reason = …` or the job's error.
+    fn end(&self) -> String {
         match (&self.summary, &self.error) {
             (Some(s), Some(e)) if !s.stop_reason.contains(e.as_str()) => format!(
                 "completed = {}, stop_reason = {} ({e})",
