@@ -106,7 +106,7 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
     };
     let rows = refs.macro_table(table);
     let src = table.macro_label();
-    let section = format!("Calibration — {}", src.trim_end_matches("(b)"));
+    let section = table.section();
     let commands: Vec<String> = runs.iter().map(|r| r.command.clone()).collect();
     let test_name = match test {
         BlockTest::Tension => "tension",

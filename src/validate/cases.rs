@@ -22,6 +22,14 @@ impl Table {
             Table::Three => "Table 3(b)",
         }
     }
+
+    /// Report section of the table's blocks, "Calibration — Table 1".
+    pub fn section(&self) -> String {
+        format!(
+            "Calibration — {}",
+            self.macro_label().trim_end_matches("(b)")
+        )
+    }
 }
 
 /// Uniaxial test of a calibration block.

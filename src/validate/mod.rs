@@ -368,10 +368,7 @@ fn revision(root: &Path) -> Option<String> {
 /// Section of a case in the report.
 fn section_of(case: &Case) -> String {
     match &case.kind {
-        CaseKind::Calibration { table, .. } => format!(
-            "Calibration — {}",
-            table.macro_label().trim_end_matches("(b)")
-        ),
+        CaseKind::Calibration { table, .. } => table.section(),
         CaseKind::Bosco { .. } => bosco::SECTION.to_string(),
         CaseKind::Shear { .. } => shear::SECTION.to_string(),
     }
