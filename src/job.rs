@@ -184,6 +184,9 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         time_factorization_s: outcome.timings.factorization,
         time_solve_s: outcome.timings.solve,
         time_laws_s: outcome.timings.laws,
+        time_jumps_s: outcome.timings.jumps,
+        rejected_attempts: outcome.timings.rejected_attempts,
+        all_iterations: outcome.timings.all_iterations,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

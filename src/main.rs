@@ -52,6 +52,10 @@ enum Command {
         threads: usize,
         #[arg(long)]
         quiet: bool,
+        /// Stop at this load-point deflection (mm) instead of the scenario's
+        /// `solver.max_deflection_mm`.
+        #[arg(long)]
+        max_deflection_mm: Option<f64>,
     },
     /// Run both solvers on the same assembly: wall time, steps, factorizations, peak, initial
     /// stiffness and their ratios (bench.json, curve_overlay.svg).
@@ -60,6 +64,9 @@ enum Command {
         scenario: PathBuf,
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Follow both paths only to this load-point deflection (mm).
+        #[arg(long)]
+        max_deflection_mm: Option<f64>,
     },
     /// Run the validation cases (each with two seeds) and write validation/report.md.
     Validate {
@@ -92,6 +99,17 @@ fn load(path: &Path, seed: Option<u64>) -> Result<Scenario> {
         s.seed = seed;
     }
     Ok(s)
+}
+
+/// Override the scenario's deflection stop from the command line.
+fn stop_at(s: &mut Scenario, max_deflection_mm: Option<f64>) -> Result<()> {
+    if let Some(d) = max_deflection_mm {
+        if !(d.is_finite() && d > 0.0) {
+            anyhow::bail!("--max-deflection-mm = {d}: must be a positive number of millimetres");
+        }
+        s.solver.max_deflection_mm = d;
+    }
+    Ok(())
 }
 
 fn default_out(s: &Scenario, out: Option<PathBuf>) -> PathBuf {
@@ -140,8 +158,10 @@ fn dispatch(cli: Cli) -> Result<()> {
             seed,
             threads,
             quiet,
+            max_deflection_mm,
         } => {
-            let s = load(&scenario, seed)?;
+            let mut s = load(&scenario, seed)?;
+            stop_at(&mut s, max_deflection_mm)?;
             let dir = default_out(&s, out);
             let solver = match solver {
                 Some(SolverArg::Implicit) => SolverKind::Implicit,
@@ -199,13 +219,18 @@ fn dispatch(cli: Cli) -> Result<()> {
             println!("wrote {}", report.out_dir.display());
             Ok(())
         }
-        Command::Bench { scenario, out } => bench(scenario, out),
+        Command::Bench {
+            scenario,
+            out,
+            max_deflection_mm,
+        } => bench(scenario, out, max_deflection_mm),
         Command::Validate { quick, out, reuse } => validate(quick, out, reuse),
     }
 }
 
-fn bench(scenario: PathBuf, out: Option<PathBuf>) -> Result<()> {
-    let s = load(&scenario, None)?;
+fn bench(scenario: PathBuf, out: Option<PathBuf>, max_deflection_mm: Option<f64>) -> Result<()> {
+    let mut s = load(&scenario, None)?;
+    stop_at(&mut s, max_deflection_mm)?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bench", s.name)));
     let r =
         rcdem::bench::run(&s, &dir).with_context(|| format!("bench of {}", scenario.display()))?;

@@ -235,3 +235,27 @@ fn mohr_coulomb_patch_under_constant_compression() {
     let total = last.dissipated_j * 1e3;
     assert!((total - h.dissipated()).abs() < 1e-9 * total);
 }
+
+#[test]
+fn newton_on_the_consistent_tangent_follows_the_same_exact_snap_back() {
+    let n = 20;
+    let mut m = chain(n, n / 2, None);
+    let s = Settings {
+        consistent_tangent: true,
+        ..settings(Control::Auto)
+    };
+    let out = run(&mut m, &s, &mut NoObserver).unwrap();
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    assert!(out.completed, "{}", out.stop_reason);
+    assert!(out.records.iter().filter(|r| r.snap_back == 1).count() > 3);
+    check_post_peak_path(n, &out);
+    // Newton needs fewer iterations than the secant iteration on the same path
+    let secant = run_chain(n, Control::Auto);
+    let its = |o: &rcdem::implicit::Outcome| o.records.iter().map(|r| r.iterations).sum::<usize>();
+    assert!(
+        its(&out) < its(&secant),
+        "Newton {} vs secant {} iterations",
+        its(&out),
+        its(&secant)
+    );
+}

@@ -10,5 +10,6 @@ pub mod anderson;
 pub mod constraint;
 pub mod linear;
 pub mod path;
+pub mod tangent;
 
 pub use path::{run, Observer, Outcome, Settings};

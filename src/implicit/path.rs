@@ -4,6 +4,7 @@
 
 use super::anderson::Anderson;
 use super::constraint::{most_damaged_opening, Constraint, ControlKind};
+use super::tangent::Correction;
 use crate::error::SolverError;
 use crate::interaction::Kind;
 use crate::law::Law;
@@ -48,6 +49,9 @@ pub struct Settings {
     pub fallback_steps: usize,
     /// Under `auto`, cross a snap-through that no control can follow by a dynamic jump.
     pub snap_through: bool,
+    /// Newton with the consistent tangent of the loading contacts as a Woodbury correction of
+    /// the secant factor (`tangent`); off = secant modified Newton.
+    pub consistent_tangent: bool,
     /// Parallelism of the factorization.
     pub par: Par,
 }
@@ -74,6 +78,7 @@ impl Default for Settings {
             step_cap: None,
             fallback_steps: 5,
             snap_through: true,
+            consistent_tangent: false,
             par: Par::Seq,
         }
     }
@@ -99,6 +104,7 @@ impl Settings {
             max_steps: p.max_steps,
             max_deflection: p.max_deflection_mm,
             min_load_fraction: p.min_load_fraction,
+            consistent_tangent: p.consistent_tangent,
             ..Settings::default()
         }
     }
@@ -131,13 +137,21 @@ impl Observer for NoObserver {
     }
 }
 
-/// Seconds per phase.
+/// Seconds per phase, and the work spent on attempts that were rejected.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Timings {
     pub assembly: f64,
     pub factorization: f64,
     pub solve: f64,
     pub laws: f64,
+    /// Seconds in dynamic jumps (explicit relaxation across snap-throughs).
+    pub jumps: f64,
+    /// Step attempts rejected (no convergence or step limits), retries included.
+    pub rejected_attempts: usize,
+    /// Newton iterations of all attempts, accepted and rejected.
+    pub all_iterations: usize,
+    /// Attempts where the secant iteration did not converge and Newton on the tangent was tried.
+    pub newton_rescues: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -184,6 +198,12 @@ struct State<'a> {
     h: Vec<f64>,
     du_i: Vec<f64>,
     du_ii: Vec<f64>,
+    /// `K_t⁻¹ f̂` of the current iterate.
+    du_t: Vec<f64>,
+    /// Per-component stiffnesses of every interaction in the factored matrix.
+    factored: Vec<[f64; 3]>,
+    /// The consistent-tangent correction of the factor (when enabled).
+    tangent: Option<Correction>,
     /// The factor holds the secant of the committed state of step `factored_at`.
     factored_at: Option<usize>,
     f_scale: f64,
@@ -214,7 +234,10 @@ impl<'a> State<'a> {
 
     fn factor_current(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
-        self.system.assemble(self.model, 1e-6);
+        self.system.assemble(self.model, MATRIX_FLOOR);
+        for (f, i) in self.factored.iter_mut().zip(&self.model.interactions) {
+            *f = i.matrix_stiffness(MATRIX_FLOOR);
+        }
         self.timings.assembly += t.elapsed().as_secs_f64();
         let t = Instant::now();
         self.system.factorize()?;
@@ -242,7 +265,9 @@ impl<'a> State<'a> {
         self.lam.abs().max(self.peak).max(self.f_scale)
     }
 
-    /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`.
+    /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`: the
+    /// secant iteration with Anderson acceleration; where it does not converge (and the tangent
+    /// is enabled, unlocked), Newton on the consistent tangent from the start again.
     fn try_step(
         &mut self,
         step: usize,
@@ -251,6 +276,30 @@ impl<'a> State<'a> {
         u0: &[f64],
         lam0: f64,
         lock: bool,
+    ) -> Result<Converged, StepFailure> {
+        let secant = self.iterate(step, con, dtau, u0, lam0, lock, false);
+        if self.tangent.is_none() || lock || !matches!(secant, Err(StepFailure::NoConvergence(_))) {
+            return secant;
+        }
+        self.timings.newton_rescues += 1;
+        match self.iterate(step, con, dtau, u0, lam0, false, true) {
+            Err(StepFailure::NoConvergence(_)) => secant,
+            newton => newton,
+        }
+    }
+
+    /// The iteration of [`State::try_step`]: Newton on the tangent (`newton`), or the secant
+    /// modified Newton with Anderson acceleration.
+    #[allow(clippy::too_many_arguments)]
+    fn iterate(
+        &mut self,
+        step: usize,
+        con: &Constraint,
+        dtau: f64,
+        u0: &[f64],
+        lam0: f64,
+        lock: bool,
+        newton: bool,
     ) -> Result<Converged, StepFailure> {
         let n = self.n;
         if self.factored_at != Some(step) {
@@ -261,6 +310,12 @@ impl<'a> State<'a> {
         self.u.copy_from_slice(u0);
         self.lam = lam0;
         let mut aa = Anderson::new(self.s.anderson);
+        // Newton fails fast: a contact switching between loading and unloading makes it cycle
+        // on the piecewise-linear laws, where the secant iteration still converges
+        let mut newton_misses = 0usize;
+        // the secant iteration hands over to Newton once its active set has settled (`tail`),
+        // and takes over again for good at the first Newton iteration that does not contract
+        let (mut tail, mut tail_allowed) = (false, self.tangent.is_some() && !lock);
         let scale_l = {
             let nrm = self.du_i.iter().map(|v| v * v).sum::<f64>().sqrt();
             if nrm > 0.0 {
@@ -284,6 +339,9 @@ impl<'a> State<'a> {
         let mut x = vec![0.0; n + 1];
         let mut f = vec![0.0; n + 1];
         for it in 0..=self.s.max_iterations {
+            if it > 0 {
+                self.timings.all_iterations += 1;
+            }
             let ev = self.evaluate_current(lock);
             for e in 0..n {
                 self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
@@ -316,6 +374,29 @@ impl<'a> State<'a> {
                     rr / self.model.mean_radius / fref,
                     g / dtau
                 );
+            }
+            if newton {
+                if it >= 2 && res > NEWTON_CONTRACTION * last_res {
+                    newton_misses += 1;
+                }
+                if newton_misses >= NEWTON_MISSES || it >= NEWTON_ITERATIONS {
+                    return Err(StepFailure::NoConvergence(format!(
+                        "Newton on the tangent stalled at iteration {it} (residual {res:.3e} F_ref)"
+                    )));
+                }
+            }
+            if tail && res > NEWTON_CONTRACTION * last_res {
+                tail = false;
+                tail_allowed = false;
+                aa.reset();
+            } else if !newton
+                && !tail
+                && tail_allowed
+                && it >= 2
+                && active == last_active
+                && res < TAIL_RESIDUAL
+            {
+                tail = true;
             }
             last_res = res;
             last_g = g;
@@ -360,12 +441,30 @@ impl<'a> State<'a> {
                 aa.reset();
             }
             let t = Instant::now();
+            let factor_id = self.system.factorizations;
+            let corrected = match self.tangent.as_mut().filter(|_| newton || tail) {
+                Some(tc) => tc
+                    .prepare(
+                        self.model,
+                        &mut self.system,
+                        &self.factored,
+                        factor_id,
+                        lock,
+                    )
+                    .map_err(StepFailure::Fatal)?,
+                None => false,
+            };
             self.du_ii.copy_from_slice(&self.r);
             self.system
                 .solve_in_place(&mut self.du_ii, 1)
                 .map_err(|e| StepFailure::Fatal(e.into()))?;
+            self.du_t.copy_from_slice(&self.du_i);
+            if let (true, Some(tc)) = (corrected, self.tangent.as_ref()) {
+                tc.apply(self.model, &mut self.du_ii);
+                tc.apply(self.model, &mut self.du_t);
+            }
             self.timings.solve += t.elapsed().as_secs_f64();
-            let den: f64 = self.h.iter().zip(&self.du_i).map(|(a, b)| a * b).sum();
+            let den: f64 = self.h.iter().zip(&self.du_t).map(|(a, b)| a * b).sum();
             let num: f64 = g + self
                 .h
                 .iter()
@@ -373,7 +472,7 @@ impl<'a> State<'a> {
                 .map(|(a, b)| a * b)
                 .sum::<f64>();
             let hnorm = self.h.iter().map(|v| v.abs()).fold(0.0, f64::max);
-            let dnorm = self.du_i.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let dnorm = self.du_t.iter().map(|v| v.abs()).fold(0.0, f64::max);
             if den.abs() <= 1e-14 * hnorm * dnorm || hnorm == 0.0 {
                 return Err(StepFailure::NoConvergence(format!(
                     "{} constraint is singular (h·K⁻¹f̂ = {den:.3e}) at iteration {it}",
@@ -383,11 +482,15 @@ impl<'a> State<'a> {
             let dl = -num / den;
             for e in 0..n {
                 x[e] = self.u[e];
-                f[e] = self.du_ii[e] + dl * self.du_i[e];
+                f[e] = self.du_ii[e] + dl * self.du_t[e];
             }
             x[n] = self.lam * scale_l;
             f[n] = dl * scale_l;
-            let next = aa.next(&x, &f, &weights);
+            let next = if newton || tail {
+                x.iter().zip(&f).map(|(a, b)| a + b).collect()
+            } else {
+                aa.next(&x, &f, &weights)
+            };
             self.u.copy_from_slice(&next[..n]);
             self.lam = next[n] / scale_l;
         }
@@ -512,7 +615,7 @@ impl<'a> State<'a> {
     /// model relaxed by the explicit scheme (Eq. 8 masses, Cundall damping; SPEC §6), the laws
     /// committed whenever a damage has grown by 0.05, to the next static equilibrium. Returns the
     /// cycles; the model is left at the new state (committed by the caller).
-    fn snap_through(&mut self, push: f64, peak: f64) -> Result<usize, String> {
+    fn snap_through(&mut self, push: f64, peak: f64) -> Result<(usize, f64), String> {
         use crate::explicit::{
             loading::Loading, masses::MassScaling, relax, Damping, DampingSign, Dynamics,
         };
@@ -525,7 +628,7 @@ impl<'a> State<'a> {
         self.evaluate_current(false);
         dy.set_masses(self.model, &MassScaling::default(), 1.0);
         let stop = relax::Stop {
-            tolerance: 1e-5,
+            tolerance: JUMP_TOLERANCE,
             max_cycles: 400_000,
             peak,
             force_scale: self.f_scale,
@@ -549,7 +652,7 @@ impl<'a> State<'a> {
         self.lam = r.load;
         self.evaluate_current(false);
         self.factored_at = None;
-        Ok(r.cycles)
+        Ok((r.cycles, r.ratio))
     }
 
     /// Equilibrium under the dead load alone (λ = 0), committed as the starting state.
@@ -661,6 +764,21 @@ impl<'a> State<'a> {
     }
 }
 
+/// Smallest stiffness fraction kept in the matrix (SPEC §5: damage clamped at 1 − 1e−6).
+const MATRIX_FLOOR: f64 = 1e-6;
+
+/// A Newton iteration that does not reduce the residual below this fraction of the last one
+/// is a miss; after `NEWTON_MISSES` misses the attempt continues with the secant iteration.
+const NEWTON_CONTRACTION: f64 = 0.9;
+const NEWTON_MISSES: usize = 2;
+
+/// The secant iteration hands over to Newton below this residual (in F_ref) with a settled
+/// active set.
+const TAIL_RESIDUAL: f64 = 1e-2;
+
+/// Newton iterations before the attempt falls back to the secant iteration.
+const NEWTON_ITERATIONS: usize = 12;
+
 /// Halvings of a step's own control before other controls are tried (auto).
 const OWN_HALVINGS: usize = 3;
 
@@ -676,8 +794,14 @@ const LOCALIZATION_RADIUS: f64 = 4.0;
 /// Steps over which a path that has not moved counts as crawling (then a dynamic jump is taken).
 const CRAWL_STEPS: usize = 30;
 
-/// A step is abandoned when its residual has not improved for this many iterations.
-const STAGNATION_ITERATIONS: usize = 40;
+/// A step is abandoned when its residual has not improved for this many iterations (measured on
+/// AE8 to 0.4 mm: 20 instead of 40 with the same path quality, fewer iterations lost).
+const STAGNATION_ITERATIONS: usize = 20;
+
+/// Unbalanced-force ratio (in F_ref) at which a dynamic jump stops: the next implicit step
+/// starts from there and removes the rest of the residual (1e-5 took four times the cycles on
+/// AE8, most of them in the slow tail of the damped relaxation).
+const JUMP_TOLERANCE: f64 = 1e-3;
 
 /// A step is rejected when its energy balance error exceeds this fraction of the work so far.
 const STEP_ENERGY_TOLERANCE: f64 = 1e-4;
@@ -744,6 +868,7 @@ pub fn run(
 ) -> Result<Outcome, SolverError> {
     model.check_support()?;
     let n = model.n_eq();
+    let n_interactions = model.interactions.len();
     let system = System::new(model, settings.par)?;
     let size = extent(&model.bodies);
     let mut st = State {
@@ -758,6 +883,9 @@ pub fn run(
         h: vec![0.0; n],
         du_i: vec![0.0; n],
         du_ii: vec![0.0; n],
+        du_t: vec![0.0; n],
+        factored: vec![[0.0; 3]; n_interactions],
+        tangent: settings.consistent_tangent.then(|| Correction::new(n)),
         factored_at: None,
         f_scale: 0.0,
         peak: 0.0,
@@ -978,6 +1106,7 @@ pub fn run(
                         break 'steps;
                     }
                     Err(StepFailure::NoConvergence(m)) | Err(StepFailure::Limits(m)) => {
+                        st.timings.rejected_attempts += 1;
                         last_reason = format!("{} step of size {size:.4e}: {m}", kind.name());
                         if std::env::var_os("RCDEM_TRACE").is_some() {
                             eprintln!("step {step}: rejected {last_reason}");
@@ -999,8 +1128,11 @@ pub fn run(
                 let push = positive(last_incr[0], 0.0)
                     .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
                 let peak = st.peak;
-                match st.snap_through(push, peak) {
-                    Ok(cycles) => {
+                let t_jump = Instant::now();
+                let jump = st.snap_through(push, peak);
+                st.timings.jumps += t_jump.elapsed().as_secs_f64();
+                match jump {
+                    Ok((cycles, ratio)) => {
                         jumped = true;
                         if std::env::var_os("RCDEM_TRACE").is_some() {
                             eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
@@ -1008,7 +1140,7 @@ pub fn run(
                         (
                             Converged {
                                 iterations: cycles,
-                                residual: 0.0,
+                                residual: ratio,
                                 loose: false,
                             },
                             ControlKind::LoadPoint,

@@ -173,14 +173,51 @@ impl Interaction {
     /// Secant element matrix of the trial state, with damage clamped so that no stiffness falls
     /// below `floor` times its elastic value (SPEC §5: clamp at 1 − 1e−6 in the matrix only).
     pub fn secant_matrix(&self, floor: f64) -> Matrix6 {
+        self.kin.stiffness(&self.matrix_stiffness(floor))
+    }
+
+    /// The per-component stiffnesses [`Interaction::secant_matrix`] assembles.
+    pub fn matrix_stiffness(&self, floor: f64) -> [f64; 3] {
         let e = self.law.elastic_stiffness();
         let s = self.response.secant;
-        let k = [
+        [
             s[0].max(floor * e[0]),
             s[1].max(floor * e[1]),
             s[2].max(floor * e[2]),
-        ];
-        self.kin.stiffness(&k)
+        ]
+    }
+
+    /// Consistent tangent `J = ∂F/∂δ` (3 × 3, `J[i][j] = ∂F_i/∂δ_j`) of the law at the trial
+    /// relative displacement, from the converged history with the same lock and hold as
+    /// [`Interaction::evaluate`]: one-sided differences in the direction the component moved
+    /// in the step, so that a contact on its envelope keeps loading. Components whose `B` row is
+    /// zero are left out (zero columns).
+    pub fn tangent(&self, lock: bool) -> [[f64; 3]; 3] {
+        let rel = self.trial.rel;
+        let d_min = if lock { self.damage_lock } else { 0.0 };
+        let scale = self.law.scale();
+        let f0 = self.response.force;
+        let mut j = [[0.0; 3]; 3];
+        for c in 0..3 {
+            if self.kin.rows[c].iter().all(|&b| b == 0.0) {
+                continue;
+            }
+            let sign = if rel[c] >= self.committed.rel[c] {
+                1.0
+            } else {
+                -1.0
+            };
+            let h = sign * 1e-7 * scale[c].max(rel[c].abs());
+            let mut r = rel;
+            r[c] += h;
+            let (resp, _) = self
+                .law
+                .respond_with(&self.committed, r, d_min, self.frozen);
+            for (row, (fp, f)) in j.iter_mut().zip(resp.force.iter().zip(&f0)) {
+                row[c] = (fp - f) / h;
+            }
+        }
+        j
     }
 }
 

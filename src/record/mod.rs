@@ -101,6 +101,12 @@ pub struct Summary {
     pub time_factorization_s: f64,
     pub time_solve_s: f64,
     pub time_laws_s: f64,
+    /// Seconds in dynamic jumps (implicit).
+    pub time_jumps_s: f64,
+    /// Step attempts rejected and retried smaller or with another control (implicit).
+    pub rejected_attempts: usize,
+    /// Newton iterations of all attempts, the rejected ones included (implicit).
+    pub all_iterations: usize,
 }
 
 impl Summary {

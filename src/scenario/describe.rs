@@ -167,6 +167,13 @@ impl Scenario {
                     p.max_new_damaged,
                     short(p.max_damage_increment)
                 ));
+                v.push(if p.consistent_tangent {
+                    "  iteration: secant modified Newton with Anderson acceleration, finished by Newton \
+                     on the consistent tangent (Woodbury correction)"
+                        .to_string()
+                } else {
+                    "  iteration: secant modified Newton with Anderson acceleration".to_string()
+                });
             }
             SolverKind::Explicit => {
                 let damping = if p.adaptive_damping {

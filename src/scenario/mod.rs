@@ -226,6 +226,13 @@ pub struct SolverParams {
     /// Explicit solver: adaptive dynamic relaxation (Underwood) instead of local damping.
     #[serde(default)]
     pub adaptive_damping: bool,
+    /// Implicit solver: finish each step's secant iteration with Newton on the consistent
+    /// tangent of the loading contacts (a Woodbury correction of the secant factor) once the
+    /// active set has settled, and try Newton where the secant iteration fails (default false:
+    /// Newton converges in a few iterations but also onto unstable branches where several cracks
+    /// soften together, which the secant iteration avoids).
+    #[serde(default)]
+    pub consistent_tangent: bool,
 }
 
 fn default_kind() -> SolverKind {
