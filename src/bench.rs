@@ -27,6 +27,11 @@ pub struct SolverFigures {
     pub time_factorization_s: f64,
     pub time_solve_s: f64,
     pub time_laws_s: f64,
+    /// Seconds in dynamic jumps (implicit).
+    pub time_jumps_s: f64,
+    /// Rejected step attempts and the iterations of all attempts (implicit).
+    pub rejected_attempts: usize,
+    pub all_iterations: usize,
 }
 
 /// The comparison written to `bench.json`.
@@ -63,6 +68,9 @@ fn figures(s: &Summary) -> SolverFigures {
         time_factorization_s: s.time_factorization_s,
         time_solve_s: s.time_solve_s,
         time_laws_s: s.time_laws_s,
+        time_jumps_s: s.time_jumps_s,
+        rejected_attempts: s.rejected_attempts,
+        all_iterations: s.all_iterations,
     }
 }
 

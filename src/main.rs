@@ -246,11 +246,14 @@ fn bench(scenario: PathBuf, out: Option<PathBuf>, max_deflection_mm: Option<f64>
         );
     }
     println!(
-        "  implicit phases: assembly {:.2} s, factorization {:.2} s, solves {:.2} s, laws {:.2} s",
+        "  implicit phases: assembly {:.2} s, factorization {:.2} s, solves {:.2} s, laws {:.2} s, jumps {:.2} s; {} rejected attempts, {} iterations in all",
         r.implicit.time_assembly_s,
         r.implicit.time_factorization_s,
         r.implicit.time_solve_s,
-        r.implicit.time_laws_s
+        r.implicit.time_laws_s,
+        r.implicit.time_jumps_s,
+        r.implicit.rejected_attempts,
+        r.implicit.all_iterations
     );
     println!(
         "  explicit/implicit: time {:.2}, initial stiffness {:+.2} %, peak {:+.2} %, dissipated {:+.2} %",

@@ -98,3 +98,47 @@ fn bad_scenario_exits_non_zero_naming_the_field() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn max_deflection_on_the_command_line_stops_the_run_there_and_is_checked() {
+    let out = temp_dir("stop");
+    let o = rcdem()
+        .args([
+            "run",
+            "tests/data/notched_beam_small.toml",
+            "--quiet",
+            "--max-deflection-mm",
+            "0.03",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["completed"], true);
+    assert!(
+        summary["stop_reason"]
+            .as_str()
+            .unwrap()
+            .contains("0.0300 mm"),
+        "{}",
+        summary["stop_reason"]
+    );
+    let bad = rcdem()
+        .args([
+            "run",
+            "tests/data/notched_beam_small.toml",
+            "--quiet",
+            "--max-deflection-mm=0",
+        ])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("--max-deflection-mm") && !err.contains("panicked"),
+        "{err}"
+    );
+}
