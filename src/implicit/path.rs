@@ -792,7 +792,10 @@ const LOOSE_FACTOR: f64 = 100.0;
 const LOCALIZATION_RADIUS: f64 = 4.0;
 
 /// Steps over which a path that has not moved counts as crawling (then a dynamic jump is taken).
-const CRAWL_STEPS: usize = 30;
+const CRAWL_STEPS: usize = 10;
+
+/// ... and has dissipated less than this fraction of the mean contact fracture energy 𝒢_I.
+const CRAWL_DISSIPATION: f64 = 0.1;
 
 /// A step is abandoned when its residual has not improved for this many iterations (measured on
 /// AE8 to 0.4 mm: 20 instead of 40 with the same path quality, fewer iterations lost).
@@ -963,7 +966,7 @@ pub fn run(
     };
     let mut damped = 0.0f64;
     // (load, deflection) after each accepted step since the last jump
-    let mut history: Vec<(f64, f64)> = Vec::new();
+    let mut history: Vec<(f64, f64, f64)> = Vec::new();
     let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
     let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
     let mut rising = 0usize;
@@ -1027,12 +1030,15 @@ pub fn run(
         }
         let mut last_reason = String::new();
         let mut accepted = None;
-        // crawling: the path has not moved over the last CRAWL_STEPS steps (the steps collapsed
-        // at an instability no control follows): take the dynamic jump at once
+        // crawling: the path has not moved, nor dissipated a tenth of a contact's fracture energy,
+        // over the last CRAWL_STEPS steps (the steps collapsed at an instability no control
+        // follows): take the dynamic jump at once
         let crawling = auto && settings.snap_through && history.len() >= CRAWL_STEPS && {
-            let (l_old, d_old) = history[history.len() - CRAWL_STEPS];
+            let (l_old, d_old, w_old) = history[history.len() - CRAWL_STEPS];
+            let w_now: f64 = st.model.dissipated().iter().sum();
             (st.lam - l_old).abs() < 2e-3 * st.peak
                 && (st.model.deflection.value(&u0) - d_old).abs() < 2e-3 * deflection_peak.abs()
+                && w_now - w_old < CRAWL_DISSIPATION * mean_g
         };
         if crawling {
             last_reason = format!("the path crawled over the last {CRAWL_STEPS} steps");
@@ -1194,7 +1200,7 @@ pub fn run(
         if jumped {
             history.clear();
         } else {
-            history.push((st.lam, defl));
+            history.push((st.lam, defl, dissipated));
         }
         let new_peak = st.lam > st.peak;
         if new_peak {
@@ -1281,11 +1287,18 @@ pub fn run(
             dtau = used_size * factor;
         }
         // a fallback control that worked is kept for the next steps; under CMOD as the base
-        // control (three-point bending) CMOD is tried again after `fallback_steps`
+        // control (three-point bending) CMOD is tried again after `fallback_steps` — except
+        // while load-point control climbs a hardening branch (a reinforced beam after cracking,
+        // where CMOD steps collapse as the cracks spread; CMOD stays a candidate when it fails)
+        let hardening = used_kind == ControlKind::LoadPoint && st.lam > lam0 && !jumped;
         if used_kind != kind_this {
             current = used_kind;
             back_to_base = settings.fallback_steps;
-        } else if auto && settings.base == ControlKind::Cmod && current != ControlKind::Cmod {
+        } else if auto
+            && settings.base == ControlKind::Cmod
+            && current != ControlKind::Cmod
+            && !hardening
+        {
             back_to_base = back_to_base.saturating_sub(1);
             if back_to_base == 0 {
                 current = ControlKind::Cmod;
