@@ -731,6 +731,29 @@ impl<'a> State<'a> {
                 step_error / w
             )));
         }
+        // going back along the path: the load and the deflection fall while nothing dissipates
+        // (elastic unloading). A snap-back dissipates; a step that only unloads is a control
+        // (e.g. the opening of a contact that opens as the beam unloads) driving the wrong way.
+        let d_step = dissipated
+            - self
+                .model
+                .interactions
+                .iter()
+                .map(|i| i.committed.dissipated())
+                .sum::<f64>();
+        let (defl0, defl1) = (
+            self.model.deflection.value(u0),
+            self.model.deflection.value(&self.u),
+        );
+        if self.lam < lam0
+            && defl1 < defl0
+            && d_step <= UNLOADING_DISSIPATION * (self.lam - lam0).abs() * (defl0 - defl1)
+        {
+            return Err(StepFailure::Limits(format!(
+                "the step unloads elastically (load {:.4e} → {:.4e} N, deflection falls, dissipation {d_step:.2e} N·mm)",
+                lam0, self.lam
+            )));
+        }
         let umax = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if umax > MAX_DISPLACEMENT_FRACTION * self.size {
             return Err(StepFailure::Limits(format!(
@@ -763,6 +786,10 @@ impl<'a> State<'a> {
         Ok(())
     }
 }
+
+/// A step in which load and deflection both fall is elastic unloading (rejected) when it
+/// dissipates less than this fraction of `|ΔP| |Δδ|` (the energy scale of the step's triangle).
+const UNLOADING_DISSIPATION: f64 = 1e-3;
 
 /// Smallest stiffness fraction kept in the matrix (SPEC §5: damage clamped at 1 − 1e−6).
 const MATRIX_FLOOR: f64 = 1e-6;

@@ -343,7 +343,13 @@ pub fn run_cases(
             all.push(r);
         }
     }
-    let mut report = analyse(cases, &all, &refs, &opts.out_dir)?;
+    // the figures go next to the report (committed with it; the run folders are not)
+    let figures_dir = opts
+        .report_path
+        .parent()
+        .unwrap_or_else(|| Path::new("."))
+        .join("figures");
+    let mut report = analyse(cases, &all, &refs, &figures_dir)?;
     report.quick = opts.quick;
     report.seeds = seeds;
     report.report_path = opts.report_path.clone();
@@ -375,12 +381,14 @@ fn section_of(case: &Case) -> String {
 }
 
 /// Checks, why-notes, runs and figures of a set of finished runs (figures are written into
-/// `out_dir/<case>/curves.svg`).
+/// `figures_dir`: `<case>_curves.svg`, the seeds overlaid, and `<case>_cracks.svg`, a copy of
+/// the first seed's crack picture, so that the report's pictures do not depend on the run
+/// folders).
 pub fn analyse(
     cases: &[Case],
     all: &[SeedRun],
     refs: &References,
-    out_dir: &Path,
+    figures_dir: &Path,
 ) -> Result<ValidationReport, ValidateError> {
     let of =
         |case: &Case| -> Vec<&SeedRun> { all.iter().filter(|r| r.case_id == case.id).collect() };
@@ -405,7 +413,7 @@ pub fn analyse(
         };
         checks.extend(c);
         whys.extend(w);
-        figures.push(figure(case, &runs, out_dir)?);
+        figures.push(figure(case, &runs, figures_dir)?);
     }
     // K = 5 against K = 0.001, per Table 2 label with both
     for case in cases {
@@ -461,14 +469,13 @@ pub fn analyse(
 }
 
 /// Write the overlay of the seeds of a case and find the crack picture of its first seed.
-fn figure(case: &Case, runs: &[&SeedRun], out_dir: &Path) -> Result<Figure, ValidateError> {
+fn figure(case: &Case, runs: &[&SeedRun], dir: &Path) -> Result<Figure, ValidateError> {
     let with_steps: Vec<&&SeedRun> = runs.iter().filter(|r| !r.records.is_empty()).collect();
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
     let curves = if with_steps.is_empty() {
         None
     } else {
-        let dir = out_dir.join(&case.id);
-        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
-        let path = dir.join("curves.svg");
+        let path = dir.join(format!("{}_curves.svg", case.id));
         let names: Vec<String> = with_steps
             .iter()
             .map(|r| format!("seed {}", r.seed))
@@ -482,10 +489,18 @@ fn figure(case: &Case, runs: &[&SeedRun], out_dir: &Path) -> Result<Figure, Vali
         crate::output::curve::write_overlay_svg(&path, &title, &curves).map_err(io(&path))?;
         Some(path)
     };
-    let cracks = runs
+    let cracks = match runs
         .first()
         .map(|r| r.dir.join("cracks.svg"))
-        .filter(|p| p.exists());
+        .filter(|p| p.exists())
+    {
+        Some(src) => {
+            let dst = dir.join(format!("{}_cracks.svg", case.id));
+            std::fs::copy(&src, &dst).map_err(io(&dst))?;
+            Some(dst)
+        }
+        None => None,
+    };
     Ok(Figure {
         section: section_of(case),
         case_id: case.id.clone(),
