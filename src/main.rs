@@ -79,6 +79,10 @@ enum Command {
         /// Reuse runs already in the output folder.
         #[arg(long)]
         reuse: bool,
+        /// Run nothing: write the report from the runs in the output folder (missing runs are
+        /// reported as not run, with the command that runs them).
+        #[arg(long)]
+        report_only: bool,
     },
 }
 
@@ -224,7 +228,12 @@ fn dispatch(cli: Cli) -> Result<()> {
             out,
             max_deflection_mm,
         } => bench(scenario, out, max_deflection_mm),
-        Command::Validate { quick, out, reuse } => validate(quick, out, reuse),
+        Command::Validate {
+            quick,
+            out,
+            reuse,
+            report_only,
+        } => validate(quick, out, reuse, report_only),
     }
 }
 
@@ -266,10 +275,11 @@ fn bench(scenario: PathBuf, out: Option<PathBuf>, max_deflection_mm: Option<f64>
     Ok(())
 }
 
-fn validate(quick: bool, out: Option<PathBuf>, reuse: bool) -> Result<()> {
+fn validate(quick: bool, out: Option<PathBuf>, reuse: bool, report_only: bool) -> Result<()> {
     let mut opts = rcdem::validate::ValidateOptions {
         quick,
         reuse,
+        report_only,
         ..Default::default()
     };
     if let Some(o) = out {

@@ -105,6 +105,8 @@ pub struct ValidateOptions {
     /// Read back the runs already in `out_dir` (those with a `summary.json`) instead of running
     /// them again; only the missing ones are run. For rewriting the report.
     pub reuse: bool,
+    /// Run nothing: write the report from the runs on disk, a missing run reported as not run.
+    pub report_only: bool,
     /// Called at the start and end of every run and after every step.
     pub progress: Option<Box<ProgressFn>>,
 }
@@ -119,6 +121,7 @@ impl Default for ValidateOptions {
             root: PathBuf::from("."),
             reference_dir: reference::default_dir(),
             reuse: false,
+            report_only: false,
             progress: None,
         }
     }
@@ -134,6 +137,7 @@ impl std::fmt::Debug for ValidateOptions {
             .field("root", &self.root)
             .field("reference_dir", &self.reference_dir)
             .field("reuse", &self.reuse)
+            .field("report_only", &self.report_only)
             .field("progress", &self.progress.is_some())
             .finish()
     }
@@ -326,7 +330,15 @@ pub fn run_cases(
                 });
             }
             let done = opts.reuse && dir.join("summary.json").exists();
-            let r = if done {
+            let r = if opts.report_only {
+                let mut r = runs::read_seed(case, seed, &opts.root, &opts.out_dir);
+                if r.summary.is_none() && r.records.is_empty() {
+                    r.error = Some(format!(
+                        "not run (the report was written with --report-only; run it with `{command}`)"
+                    ));
+                }
+                r
+            } else if done {
                 runs::read_seed(case, seed, &opts.root, &opts.out_dir)
             } else {
                 runs::run_seed(case, seed, &opts.root, &opts.out_dir, progress)
