@@ -187,6 +187,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         time_jumps_s: outcome.timings.jumps,
         rejected_attempts: outcome.timings.rejected_attempts,
         all_iterations: outcome.timings.all_iterations,
+        lock_retries: outcome.timings.lock_retries,
+        lock_rescues: outcome.timings.lock_rescues,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

@@ -152,6 +152,9 @@ pub struct Timings {
     pub all_iterations: usize,
     /// Attempts where the secant iteration did not converge and Newton on the tangent was tried.
     pub newton_rescues: usize,
+    /// Attempts retried with the damage lock, and those the lock made converge.
+    pub lock_retries: usize,
+    pub lock_rescues: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -1110,9 +1113,13 @@ pub fn run(
                     // competing softening contacts can make the secant iteration cycle: retry
                     // with damage locked at its running maximum over the iterations (SPEC §5)
                     st.model.rollback();
+                    st.timings.lock_retries += 1;
                     attempt = st
                         .try_step(step, &con, size, &u0, lam0, true)
                         .and_then(|c| st.unlocked_equilibrium(c));
+                    if attempt.is_ok() {
+                        st.timings.lock_rescues += 1;
+                    }
                 }
                 let attempt = match attempt {
                     Ok(c) if level < settings.max_halvings && !first => {

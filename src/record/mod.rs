@@ -107,6 +107,10 @@ pub struct Summary {
     pub rejected_attempts: usize,
     /// Newton iterations of all attempts, the rejected ones included (implicit).
     pub all_iterations: usize,
+    /// Attempts retried with the damage lock after the secant iteration failed, and those the
+    /// lock made converge to an equilibrium of the unlocked laws (implicit).
+    pub lock_retries: usize,
+    pub lock_rescues: usize,
 }
 
 impl Summary {
