@@ -1,0 +1,302 @@
+//! One step attempt: the secant modified-Newton iteration with Anderson acceleration, the
+//! optional Newton tail on the consistent tangent, convergence, stagnation and loose acceptance
+//! (SPEC §5 "Iteration", "Convergence", "Acceleration").
+
+use super::{Converged, State, StepFailure};
+use crate::implicit::anderson::Anderson;
+use crate::implicit::constraint::{Constraint, ControlKind};
+use std::time::Instant;
+
+/// A Newton iteration that does not reduce the residual below this fraction of the last one
+/// is a miss; after `NEWTON_MISSES` misses the attempt continues with the secant iteration.
+const NEWTON_CONTRACTION: f64 = 0.9;
+const NEWTON_MISSES: usize = 2;
+
+/// The secant iteration hands over to Newton below this residual (in F_ref) with a settled
+/// active set.
+const TAIL_RESIDUAL: f64 = 1e-2;
+
+/// Newton iterations before the attempt falls back to the secant iteration.
+const NEWTON_ITERATIONS: usize = 12;
+
+/// A step whose residual stagnates below this multiple of the tolerance is accepted as loose
+/// (contacts sitting on their envelope make the secant iteration cycle with a residual floor near
+/// 1e-5 F_ref on the paper's beams; every loose step is counted in the records).
+const LOOSE_FACTOR: f64 = 100.0;
+
+/// A step is abandoned when its residual has not improved for this many iterations (measured on
+/// AE8 to 0.4 mm: 20 instead of 40 with the same path quality, fewer iterations lost).
+const STAGNATION_ITERATIONS: usize = 20;
+
+impl State<'_> {
+    /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`: the
+    /// secant iteration with Anderson acceleration; where it does not converge (and the tangent
+    /// is enabled, unlocked), Newton on the consistent tangent from the start again.
+    pub(super) fn try_step(
+        &mut self,
+        step: usize,
+        con: &Constraint,
+        dtau: f64,
+        u0: &[f64],
+        lam0: f64,
+        lock: bool,
+    ) -> Result<Converged, StepFailure> {
+        let secant = self.iterate(step, con, dtau, u0, lam0, lock, false);
+        if self.tangent.is_none() || lock || !matches!(secant, Err(StepFailure::NoConvergence(_))) {
+            return secant;
+        }
+        self.timings.newton_rescues += 1;
+        match self.iterate(step, con, dtau, u0, lam0, false, true) {
+            Err(StepFailure::NoConvergence(_)) => secant,
+            newton => newton,
+        }
+    }
+
+    /// The iteration of [`State::try_step`]: Newton on the tangent (`newton`), or the secant
+    /// modified Newton with Anderson acceleration.
+    #[allow(clippy::too_many_arguments)]
+    fn iterate(
+        &mut self,
+        step: usize,
+        con: &Constraint,
+        dtau: f64,
+        u0: &[f64],
+        lam0: f64,
+        lock: bool,
+        newton: bool,
+    ) -> Result<Converged, StepFailure> {
+        let n = self.n;
+        if self.factored_at != Some(step) {
+            self.evaluate(u0, false);
+            self.factor_current().map_err(StepFailure::Fatal)?;
+            self.factored_at = Some(step);
+        }
+        self.u.copy_from_slice(u0);
+        self.lam = lam0;
+        let mut aa = Anderson::new(self.s.anderson);
+        // Newton fails fast: a contact switching between loading and unloading makes it cycle
+        // on the piecewise-linear laws, where the secant iteration still converges
+        let mut newton_misses = 0usize;
+        // the secant iteration hands over to Newton once its active set has settled (`tail`),
+        // and takes over again for good at the first Newton iteration that does not contract
+        let (mut tail, mut tail_allowed) = (false, self.tangent.is_some() && !lock);
+        let scale_l = {
+            let nrm = self.du_i.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if nrm > 0.0 {
+                nrm
+            } else {
+                1.0
+            }
+        };
+        let weights = vec![1.0; n + 1];
+        let gtol_rel = match con.kind() {
+            ControlKind::Dissipation => 1e-5,
+            _ => 1e-10,
+        };
+        let mut last_active = (usize::MAX, usize::MAX);
+        let (mut last_res, mut last_g) = (f64::NAN, f64::NAN);
+        let (mut best_res, mut best_it) = (f64::INFINITY, 0usize);
+        let mut balanced_count = 0usize;
+        let mut best_u = vec![0.0; n];
+        let mut best_lam = lam0;
+        let mut refactored = false;
+        let mut x = vec![0.0; n + 1];
+        let mut f = vec![0.0; n + 1];
+        for it in 0..=self.s.max_iterations {
+            if it > 0 {
+                self.timings.all_iterations += 1;
+            }
+            let ev = self.evaluate_current(lock);
+            for e in 0..n {
+                self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
+            }
+            let c = con.value_and_gradient(self.model, &self.u, u0, &mut self.h);
+            let g = c - dtau;
+            // constraint tolerance: relative to the step, with the round-off floor of hᵀu
+            let round_off: f64 = 1e-14
+                * self
+                    .h
+                    .iter()
+                    .zip(&self.u)
+                    .map(|(a, b)| (a * b).abs())
+                    .sum::<f64>();
+            let gtol = (gtol_rel * dtau.abs())
+                .max(round_off)
+                .max(f64::MIN_POSITIVE);
+            let (rt, rr) = self.residual_norms();
+            let fref = self.f_ref();
+            let res = rt.max(rr / self.model.mean_radius) / fref;
+            if !res.is_finite() || !g.is_finite() {
+                return Err(StepFailure::NoConvergence(format!(
+                    "non-finite residual at iteration {it}"
+                )));
+            }
+            let active = (ev.damaging, ev.slipping);
+            if self.trace_iterations {
+                eprintln!(
+                    "    it {it}: res {res:.3e} (rot {:.3e}) g/Δτ {:.3e} active {active:?}",
+                    rr / self.model.mean_radius / fref,
+                    g / dtau
+                );
+            }
+            if newton {
+                if it >= 2 && res > NEWTON_CONTRACTION * last_res {
+                    newton_misses += 1;
+                }
+                if newton_misses >= NEWTON_MISSES || it >= NEWTON_ITERATIONS {
+                    return Err(StepFailure::NoConvergence(format!(
+                        "Newton on the tangent stalled at iteration {it} (residual {res:.3e} F_ref)"
+                    )));
+                }
+            }
+            if tail && res > NEWTON_CONTRACTION * last_res {
+                tail = false;
+                tail_allowed = false;
+                aa.reset();
+            } else if !newton
+                && !tail
+                && tail_allowed
+                && it >= 2
+                && active == last_active
+                && res < TAIL_RESIDUAL
+            {
+                tail = true;
+            }
+            last_res = res;
+            last_g = g;
+            let balanced = it > 0
+                && rt <= self.s.tolerance * fref
+                && rr <= self.s.tolerance * fref * self.model.mean_radius
+                && g.abs() <= gtol;
+            balanced_count = if balanced { balanced_count + 1 } else { 0 };
+            // the active set must be unchanged, unless a contact sitting exactly on its envelope
+            // flickers between loading and unloading while the residual stays converged
+            if balanced && (active == last_active || balanced_count >= 3) {
+                return Ok(Converged {
+                    iterations: it,
+                    residual: res,
+                    loose: false,
+                });
+            }
+            last_active = active;
+            if it == self.s.max_iterations {
+                break;
+            }
+            if it == 0 {
+                // the start of the step is the converged state, not a measure of progress
+            } else if res < best_res && g.abs() <= gtol * LOOSE_FACTOR {
+                best_res = res;
+                best_it = it;
+                best_u.copy_from_slice(&self.u);
+                best_lam = self.lam;
+            } else if it > best_it + STAGNATION_ITERATIONS {
+                break;
+            }
+            if res > 1e8 {
+                return Err(StepFailure::NoConvergence(format!(
+                    "residual diverged ({res:.3e} F_ref) at iteration {it}"
+                )));
+            }
+            if it > 0 && it % self.s.refactor_every == 0 && !refactored {
+                // poor contraction: refactor with the secant of the current iterate
+                self.factor_current().map_err(StepFailure::Fatal)?;
+                self.factored_at = None;
+                refactored = true;
+                aa.reset();
+            }
+            let t = Instant::now();
+            let factor_id = self.system.factorizations;
+            let corrected = match self.tangent.as_mut().filter(|_| newton || tail) {
+                Some(tc) => tc
+                    .prepare(
+                        self.model,
+                        &mut self.system,
+                        &self.factored,
+                        factor_id,
+                        lock,
+                    )
+                    .map_err(StepFailure::Fatal)?,
+                None => false,
+            };
+            self.du_ii.copy_from_slice(&self.r);
+            self.system
+                .solve_in_place(&mut self.du_ii, 1)
+                .map_err(|e| StepFailure::Fatal(e.into()))?;
+            self.du_t.copy_from_slice(&self.du_i);
+            if let (true, Some(tc)) = (corrected, self.tangent.as_ref()) {
+                tc.apply(self.model, &mut self.du_ii);
+                tc.apply(self.model, &mut self.du_t);
+            }
+            self.timings.solve += t.elapsed().as_secs_f64();
+            let den: f64 = self.h.iter().zip(&self.du_t).map(|(a, b)| a * b).sum();
+            let num: f64 = g + self
+                .h
+                .iter()
+                .zip(&self.du_ii)
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
+            let hnorm = self.h.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let dnorm = self.du_t.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            if den.abs() <= 1e-14 * hnorm * dnorm || hnorm == 0.0 {
+                return Err(StepFailure::NoConvergence(format!(
+                    "{} constraint is singular (h·K⁻¹f̂ = {den:.3e}) at iteration {it}",
+                    con.kind().name()
+                )));
+            }
+            let dl = -num / den;
+            for e in 0..n {
+                x[e] = self.u[e];
+                f[e] = self.du_ii[e] + dl * self.du_t[e];
+            }
+            x[n] = self.lam * scale_l;
+            f[n] = dl * scale_l;
+            let next = if newton || tail {
+                x.iter().zip(&f).map(|(a, b)| a + b).collect()
+            } else {
+                aa.next(&x, &f, &weights)
+            };
+            self.u.copy_from_slice(&next[..n]);
+            self.lam = next[n] / scale_l;
+        }
+        // a step whose residual stagnated within LOOSE_FACTOR of the tolerance is accepted at its
+        // best iterate and counted as loose (a contact on its envelope can make the iteration
+        // cycle just above the tolerance)
+        if best_res <= LOOSE_FACTOR * self.s.tolerance {
+            self.u.copy_from_slice(&best_u);
+            self.lam = best_lam;
+            self.evaluate_current(lock);
+            return Ok(Converged {
+                iterations: best_it,
+                residual: best_res,
+                loose: true,
+            });
+        }
+        Err(StepFailure::NoConvergence(format!(
+            "no convergence within {} iterations (best residual {best_res:.3e} F_ref, last {:.3e}, constraint residual {:.3e}, {} damaging / {} slipping contacts)",
+            self.s.max_iterations.min(best_it + STAGNATION_ITERATIONS), last_res, last_g, last_active.0, last_active.1
+        )))
+    }
+
+    /// A step converged with the damage lock is accepted only if the state is an equilibrium of
+    /// the unlocked laws too (the lock may not leave damage that the final displacements do not
+    /// produce): re-evaluated without the lock, the residual must stay within the loose bound.
+    pub(super) fn unlocked_equilibrium(&mut self, c: Converged) -> Result<Converged, StepFailure> {
+        self.evaluate_current(false);
+        for e in 0..self.n {
+            self.r[e] = self.lam * self.model.load[e] + self.model.dead_load[e] - self.f_int[e];
+        }
+        let (rt, rr) = self.residual_norms();
+        let res = rt.max(rr / self.model.mean_radius) / self.f_ref();
+        if res <= LOOSE_FACTOR * self.s.tolerance {
+            Ok(Converged {
+                residual: res,
+                loose: c.loose || res > self.s.tolerance,
+                ..c
+            })
+        } else {
+            Err(StepFailure::NoConvergence(format!(
+                "the damage-locked solution is not an equilibrium of the unlocked laws (residual {res:.3e} F_ref)"
+            )))
+        }
+    }
+}

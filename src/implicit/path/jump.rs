@@ -1,0 +1,55 @@
+//! Snap-through by a dynamic jump: explicit relaxation (Eq. 8 masses, Cundall damping) from a
+//! pushed loading plate to the next static equilibrium, where no control follows the path.
+
+use super::State;
+
+/// Unbalanced-force ratio (in F_ref) at which a dynamic jump stops: the next implicit step
+/// starts from there and removes the rest of the residual (1e-5 took four times the cycles on
+/// AE8, most of them in the slow tail of the damped relaxation).
+const JUMP_TOLERANCE: f64 = 1e-3;
+
+impl State<'_> {
+    /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
+    /// model relaxed by the explicit scheme (Eq. 8 masses, Cundall damping; SPEC §6), the laws
+    /// committed whenever a damage has grown by 0.05, to the next static equilibrium. Returns the
+    /// cycles; the model is left at the new state (committed by the caller).
+    pub(super) fn snap_through(&mut self, push: f64, peak: f64) -> Result<(usize, f64), String> {
+        use crate::explicit::{
+            loading::Loading, masses::MassScaling, relax, Damping, DampingSign, Dynamics,
+        };
+        let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
+        let mut dy = Dynamics::new(self.model, &loading.equations());
+        dy.u.copy_from_slice(&self.u);
+        let defl = self.model.deflection.value(&self.u);
+        loading.apply(defl + push, &mut dy.u);
+        dy.f_ext.copy_from_slice(&self.model.dead_load);
+        self.evaluate_current(false);
+        dy.set_masses(self.model, &MassScaling::default(), 1.0);
+        let stop = relax::Stop {
+            tolerance: JUMP_TOLERANCE,
+            max_cycles: 400_000,
+            peak,
+            force_scale: self.f_scale,
+            moment_arm: self.model.mean_radius,
+            divergence: 1e6,
+            sub_commit: Some(0.05),
+            stall_cycles: 50_000,
+        };
+        let damping = Damping::Local {
+            alpha: 0.8,
+            sign: DampingSign::Trial,
+        };
+        let r = relax::relax(self.model, &mut dy, &damping, Some(&loading), &stop);
+        if !r.converged || r.diverged {
+            return Err(format!(
+                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
+                r.ratio, r.cycles
+            ));
+        }
+        self.u.copy_from_slice(&dy.u);
+        self.lam = r.load;
+        self.evaluate_current(false);
+        self.factored_at = None;
+        Ok((r.cycles, r.ratio))
+    }
+}

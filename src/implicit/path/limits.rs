@@ -1,0 +1,118 @@
+//! Step limits (SPEC §5 step control): energy balance of the step, mechanism-sized
+//! displacements, elastic unloading, new damage, damage increments, intact-to-broken contacts.
+
+use super::{step_work, Audit, State, StepFailure};
+
+/// A step in which load and deflection both fall is elastic unloading (rejected) when it
+/// dissipates less than this fraction of `|ΔP| |Δδ|` (the energy scale of the step's triangle).
+const UNLOADING_DISSIPATION: f64 = 1e-3;
+
+/// A step is rejected when its energy balance error exceeds this fraction of the work so far.
+const STEP_ENERGY_TOLERANCE: f64 = 1e-4;
+
+/// A step is rejected when the run's energy balance error would exceed this fraction of the work.
+const TOTAL_ENERGY_TOLERANCE: f64 = 5e-4;
+
+/// Displacements beyond this fraction of the specimen size violate the small-displacement
+/// kinematics (SPEC §1) and mean a mechanism: such a step is rejected.
+const MAX_DISPLACEMENT_FRACTION: f64 = 0.05;
+
+impl State<'_> {
+    /// Step limits on new damage (SPEC §5).
+    pub(super) fn check_limits(
+        &self,
+        audit: &Audit,
+        u0: &[f64],
+        lam0: f64,
+    ) -> Result<(), StepFailure> {
+        // three-point bending: load–CMOD stays single-valued whatever control took the step
+        if self.monotone_cmod {
+            if let Some(g) = &self.model.cmod {
+                let (c0, c1) = (g.value(u0), g.value(&self.u));
+                if c1 < c0 {
+                    return Err(StepFailure::Limits(format!(
+                        "CMOD decreased ({c0:.4e} → {c1:.4e} mm)"
+                    )));
+                }
+            }
+        }
+        // energy of the step: the trapezoidal external work must match the laws' stored and
+        // dissipated energy (a step across a kink of many envelopes, or a spurious branch, fails)
+        let w = audit.work + step_work(self.model, &self.u, u0, lam0, self.lam);
+        let stored: f64 = self
+            .model
+            .interactions
+            .iter()
+            .map(|i| i.response.stored)
+            .sum();
+        let dissipated: f64 = self
+            .model
+            .interactions
+            .iter()
+            .map(|i| i.trial.dissipated())
+            .sum();
+        let total_error = w - stored - dissipated - audit.damped;
+        let step_error = total_error - audit.error;
+        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs()
+            || total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs()
+        {
+            return Err(StepFailure::Limits(format!(
+                "energy balance of the step off by {:.2e} of the external work",
+                step_error / w
+            )));
+        }
+        // going back along the path: the load and the deflection fall while nothing dissipates
+        // (elastic unloading). A snap-back dissipates; a step that only unloads is a control
+        // (e.g. the opening of a contact that opens as the beam unloads) driving the wrong way.
+        let d_step = dissipated
+            - self
+                .model
+                .interactions
+                .iter()
+                .map(|i| i.committed.dissipated())
+                .sum::<f64>();
+        let (defl0, defl1) = (
+            self.model.deflection.value(u0),
+            self.model.deflection.value(&self.u),
+        );
+        if self.lam < lam0
+            && defl1 < defl0
+            && d_step <= UNLOADING_DISSIPATION * (self.lam - lam0).abs() * (defl0 - defl1)
+        {
+            return Err(StepFailure::Limits(format!(
+                "the step unloads elastically (load {:.4e} → {:.4e} N, deflection falls, dissipation {d_step:.2e} N·mm)",
+                lam0, self.lam
+            )));
+        }
+        let umax = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if umax > MAX_DISPLACEMENT_FRACTION * self.size {
+            return Err(StepFailure::Limits(format!(
+                "a displacement of {umax:.3e} mm: a mechanism, not a small-displacement state"
+            )));
+        }
+        let mut new_damaged = 0;
+        for (k, i) in self.model.interactions.iter().enumerate() {
+            let (d0, d1) = (i.committed.damage, i.trial.damage);
+            if d0 == 0.0 && d1 > 0.0 {
+                new_damaged += 1;
+            }
+            if d1 - d0 > self.s.max_damage_increment {
+                return Err(StepFailure::Limits(format!(
+                    "damage of interaction {k} grew by {:.3}",
+                    d1 - d0
+                )));
+            }
+            if d0 == 0.0 && d1 >= 0.999 {
+                return Err(StepFailure::Limits(format!(
+                    "interaction {k} went from intact to broken"
+                )));
+            }
+        }
+        if new_damaged > self.s.max_new_damaged {
+            return Err(StepFailure::Limits(format!(
+                "{new_damaged} contacts newly damaged"
+            )));
+        }
+        Ok(())
+    }
+}
