@@ -19,6 +19,10 @@ const TAIL_RESIDUAL: f64 = 1e-2;
 /// Newton iterations before the attempt falls back to the secant iteration.
 const NEWTON_ITERATIONS: usize = 12;
 
+/// A loose step from a loose starting state must bring the residual below this fraction of the
+/// starting residual.
+const LOOSE_PROGRESS: f64 = 0.5;
+
 /// A step whose residual stagnates below this multiple of the tolerance is accepted as loose
 /// (contacts sitting on their envelope make the secant iteration cycle with a residual floor near
 /// 1e-5 F_ref on the paper's beams; every loose step is counted in the records).
@@ -96,6 +100,8 @@ impl State<'_> {
         let mut last_active = (usize::MAX, usize::MAX);
         let (mut last_res, mut last_g) = (f64::NAN, f64::NAN);
         let (mut best_res, mut best_it) = (f64::INFINITY, 0usize);
+        // residual of the starting state (above the tolerance after a loose step or a jump)
+        let mut start_res = 0.0;
         let mut balanced_count = 0usize;
         let mut best_u = vec![0.0; n];
         let mut best_lam = lam0;
@@ -161,6 +167,9 @@ impl State<'_> {
                 && res < TAIL_RESIDUAL
             {
                 tail = true;
+            }
+            if it == 0 {
+                start_res = res;
             }
             last_res = res;
             last_g = g;
@@ -260,8 +269,11 @@ impl State<'_> {
         }
         // a step whose residual stagnated within LOOSE_FACTOR of the tolerance is accepted at its
         // best iterate and counted as loose (a contact on its envelope can make the iteration
-        // cycle just above the tolerance)
-        if best_res <= LOOSE_FACTOR * self.s.tolerance {
+        // cycle just above the tolerance) — provided it improved on a loose starting state:
+        // otherwise loose steps pile up, the residual creeping to the bound, and every later step
+        // of this control fails (seen on AE8 under CMOD control after cracks spread)
+        let improved = start_res <= self.s.tolerance || best_res < LOOSE_PROGRESS * start_res;
+        if best_res <= LOOSE_FACTOR * self.s.tolerance && improved {
             self.u.copy_from_slice(&best_u);
             self.lam = best_lam;
             self.evaluate_current(lock);

@@ -38,9 +38,12 @@ pub struct Settings {
     pub max_halvings: usize,
     /// Anderson memory (0 = plain secant iteration).
     pub anderson: usize,
-    /// Lock damage at its running maximum within a step (SPEC §5) from the first attempt; when
-    /// off (the default), a step that does not converge is retried with the lock.
+    /// Lock damage at its running maximum within a step (SPEC §5) from the first attempt.
     pub lock_damage: bool,
+    /// When `lock_damage` is off, retry a step that did not converge with the lock (default
+    /// off: with Anderson acceleration the retry rescued none of 251 failed attempts on AE0 and
+    /// none of 13 on the notched beam, at the cost of a second failed iteration each).
+    pub lock_retry: bool,
     /// Refactor the secant matrix every this many iterations within a step.
     pub refactor_every: usize,
     /// The first step goes elastically to this fraction of the first-damage load.
@@ -76,6 +79,7 @@ impl Default for Settings {
             max_halvings: 6,
             anderson: 5,
             lock_damage: false,
+            lock_retry: false,
             refactor_every: 25,
             first_step_fraction: 0.9,
             second_step_ratio: 0.05,
@@ -586,7 +590,10 @@ pub fn run(
                     ControlKind::Dissipation => Constraint::Dissipation,
                 };
                 let mut attempt = st.try_step(step, &con, size, &u0, lam0, settings.lock_damage);
-                if matches!(attempt, Err(StepFailure::NoConvergence(_))) && !settings.lock_damage {
+                if matches!(attempt, Err(StepFailure::NoConvergence(_)))
+                    && !settings.lock_damage
+                    && settings.lock_retry
+                {
                     // competing softening contacts can make the secant iteration cycle: retry
                     // with damage locked at its running maximum over the iterations (SPEC §5)
                     st.model.rollback();
