@@ -1,5 +1,6 @@
-//! Snap-through by a dynamic jump: explicit relaxation (Eq. 8 masses, Cundall damping) from a
-//! pushed loading plate to the next static equilibrium, where no control follows the path.
+//! Snap-through by a dynamic jump: explicit relaxation (Eq. 8 masses, Underwood's adaptive
+//! damping) from a pushed loading plate to the next static equilibrium, where no control follows
+//! the path.
 
 use super::State;
 
@@ -10,13 +11,11 @@ const JUMP_TOLERANCE: f64 = 1e-3;
 
 impl State<'_> {
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
-    /// model relaxed by the explicit scheme (Eq. 8 masses, Cundall damping; SPEC §6), the laws
+    /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
     /// committed whenever a damage has grown by 0.05, to the next static equilibrium. Returns the
     /// cycles; the model is left at the new state (committed by the caller).
     pub(super) fn snap_through(&mut self, push: f64, peak: f64) -> Result<(usize, f64), String> {
-        use crate::explicit::{
-            loading::Loading, masses::MassScaling, relax, Damping, DampingSign, Dynamics,
-        };
+        use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, Dynamics};
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
         let mut dy = Dynamics::new(self.model, &loading.equations());
         dy.u.copy_from_slice(&self.u);
@@ -35,10 +34,11 @@ impl State<'_> {
             sub_commit: Some(0.05),
             stall_cycles: 50_000,
         };
-        let damping = Damping::Local {
-            alpha: 0.8,
-            sign: DampingSign::Trial,
-        };
+        // Decision: Underwood's adaptive viscous damping, not Cundall's local damping. Measured
+        // on AE8 to 0.4 mm: 540–640 cycles per jump instead of 6,000–50,000, and the energy the
+        // damping takes 0.002 J instead of hundreds of mJ (local damping brakes in proportion to
+        // the force, so it dissipates through every cycle of the slow approach to equilibrium).
+        let damping = Damping::Adaptive;
         let r = relax::relax(self.model, &mut dy, &damping, Some(&loading), &stop);
         if !r.converged || r.diverged {
             return Err(format!(
