@@ -32,6 +32,15 @@ impl ElastoPlastic {
             + 0.5 * self.k[1] * rel[1] * rel[1]
             + 0.5 * self.k[2] * rel[2] * rel[2];
         let flowing = slip != h.slip;
+        // On the plateau the iteration matrix takes the secant from the origin, |F|/|δ| (the
+        // elastic k_a would make the secant iteration stall in the mode of a flowing joint, whose
+        // tangent is zero: AE8 crawled at 1e-5 mm steps once a joint yielded); off it, k_a.
+        let on_plateau = slip != 0.0 && fa.abs() >= self.f_max * (1.0 - 1e-9);
+        let secant_a = if on_plateau && rel[0].abs() > 0.0 {
+            (fa / rel[0]).abs().min(ka)
+        } else {
+            ka
+        };
         let new = History {
             slip,
             dissipated_plastic: h.dissipated_plastic + self.f_max * (slip - h.slip).abs(),
@@ -39,7 +48,7 @@ impl ElastoPlastic {
         };
         let r = Response {
             force,
-            secant: self.k,
+            secant: [secant_a, self.k[1], self.k[2]],
             stored,
             status: Status {
                 damaging: false,
@@ -95,5 +104,26 @@ mod tests {
         assert_relative_eq!(r.force[0], f_max, max_relative = 1e-12);
         let (r, _) = law.respond(&History::default(), [-10.0, 0.0, 0.0]);
         assert_relative_eq!(r.force[0], -f_max, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn iteration_matrix_takes_the_secant_from_the_origin_on_the_plateau_only() {
+        let law = ElastoPlastic {
+            k: [1000.0, 10.0, 1.0],
+            f_max: 2.0,
+        };
+        // elastic: k_a
+        let (r, h) = law.respond(&History::default(), [0.001, 0.0, 0.0]);
+        assert_eq!(r.secant[0], 1000.0);
+        // flowing at δ = 0.01: |F|/δ = 2/0.01
+        let (r, h) = law.respond(&h, [0.01, 0.0, 0.0]);
+        assert_relative_eq!(r.secant[0], 200.0, max_relative = 1e-12);
+        // still on the plateau at the converged state (evaluated from its own history)
+        let (r, h2) = law.respond(&h, [0.01, 0.0, 0.0]);
+        assert_relative_eq!(r.secant[0], 200.0, max_relative = 1e-12);
+        // unloading from the plateau: elastic again
+        let (r, _) = law.respond(&h2, [0.009, 0.0, 0.0]);
+        assert_eq!(r.secant[0], 1000.0);
+        assert_relative_eq!(r.force[0], 2.0 - 1000.0 * 0.001, max_relative = 1e-12);
     }
 }
