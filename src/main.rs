@@ -10,6 +10,22 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+/// Print a line to standard output. A closed pipe (`rcdem check … | head`) ends the program
+/// quietly with success instead of a panic; any other write error is reported.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write;
+        let mut out = std::io::stdout().lock();
+        if let Err(e) = writeln!(out, $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            eprintln!("error: writing to standard output: {e}");
+            std::process::exit(1);
+        }
+    }};
+}
+
 #[derive(Parser)]
 #[command(
     name = "rcdem",
@@ -124,11 +140,11 @@ fn dispatch(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Check { scenario } => {
             let s = load(&scenario, None)?;
-            println!("{}: valid", scenario.display());
-            println!("{}", s.describe());
+            say!("{}: valid", scenario.display());
+            say!("{}", s.describe());
             let (_, p, m) =
                 job::prepare(&s).with_context(|| format!("building {}", scenario.display()))?;
-            println!(
+            say!(
                 "builds: {} particles, {} contacts, {} bar segments, {} bar–particle interfaces, {} plate ties, {} free DOFs",
                 p.particles.len(),
                 p.contacts.len(),
@@ -148,8 +164,8 @@ fn dispatch(cli: Cli) -> Result<()> {
             let dir = default_out(&s, out);
             let (spec, p, _) = job::prepare(&s)?;
             let summary = job::write_packing_files(&dir, &spec, &p)?;
-            println!("{summary}");
-            println!(
+            say!("{summary}");
+            say!(
                 "wrote {}/packing.csv, packing.json, packing.svg",
                 dir.display()
             );
@@ -199,7 +215,7 @@ fn dispatch(cli: Cli) -> Result<()> {
                 )
             })?;
             let sm = &report.summary;
-            println!(
+            say!(
                 "{}: peak {:.3} kN at {:.4} mm, initial stiffness {:.2} kN/mm, {} steps, {} iterations, {} factorizations, dissipated {:.4} J, {:.1} s",
                 sm.scenario,
                 sm.peak_load_kn,
@@ -211,7 +227,7 @@ fn dispatch(cli: Cli) -> Result<()> {
                 sm.dissipated_j,
                 sm.wall_s
             );
-            println!(
+            say!(
                 "stopped: {} ({})",
                 sm.stop_reason,
                 if sm.completed {
@@ -220,7 +236,7 @@ fn dispatch(cli: Cli) -> Result<()> {
                     "not completed"
                 }
             );
-            println!("wrote {}", report.out_dir.display());
+            say!("wrote {}", report.out_dir.display());
             Ok(())
         }
         Command::Bench {
@@ -243,18 +259,21 @@ fn bench(scenario: PathBuf, out: Option<PathBuf>, max_deflection_mm: Option<f64>
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bench", s.name)));
     let r =
         rcdem::bench::run(&s, &dir).with_context(|| format!("bench of {}", scenario.display()))?;
-    println!(
+    say!(
         "{}: {} particles, {} contacts, {} DOFs",
-        r.scenario, r.particles, r.contacts, r.dofs
+        r.scenario,
+        r.particles,
+        r.contacts,
+        r.dofs
     );
     for f in [&r.implicit, &r.explicit] {
-        println!(
+        say!(
             "  {:8} {:8.2} s  {:5} steps  {:9} iterations/cycles  {:5} factorizations  peak {:.3} kN at {:.4} mm  k0 {:.2} kN/mm  D {:.4} J  {}",
             f.solver, f.wall_s, f.steps, f.iterations, f.factorizations, f.peak_load_kn, f.deflection_at_peak_mm,
             f.initial_stiffness_kn_per_mm, f.dissipated_j, if f.completed { "completed" } else { "not completed" }
         );
     }
-    println!(
+    say!(
         "  implicit phases: assembly {:.2} s, factorization {:.2} s, solves {:.2} s, laws {:.2} s, jumps {:.2} s; {} rejected attempts, {} iterations in all",
         r.implicit.time_assembly_s,
         r.implicit.time_factorization_s,
@@ -264,14 +283,14 @@ fn bench(scenario: PathBuf, out: Option<PathBuf>, max_deflection_mm: Option<f64>
         r.implicit.rejected_attempts,
         r.implicit.all_iterations
     );
-    println!(
+    say!(
         "  explicit/implicit: time {:.2}, initial stiffness {:+.2} %, peak {:+.2} %, dissipated {:+.2} %",
         r.speed_ratio,
         100.0 * r.stiffness_difference,
         100.0 * r.peak_difference,
         100.0 * r.dissipation_difference
     );
-    println!("wrote {}/bench.json, curve_overlay.svg", dir.display());
+    say!("wrote {}/bench.json, curve_overlay.svg", dir.display());
     Ok(())
 }
 
@@ -286,7 +305,7 @@ fn validate(quick: bool, out: Option<PathBuf>, reuse: bool, report_only: bool) -
         opts.out_dir = o;
     }
     let report = rcdem::validate::run(&opts).context("validation")?;
-    println!(
+    say!(
         "wrote {} ({} runs, {:.0} s)",
         report.report_path.display(),
         report.runs.len(),

@@ -142,3 +142,21 @@ fn max_deflection_on_the_command_line_stops_the_run_there_and_is_checked() {
         "{err}"
     );
 }
+
+#[test]
+fn a_closed_pipe_ends_check_quietly_not_with_a_panic() {
+    use std::process::Stdio;
+    let mut child = rcdem()
+        .args(["check", "tests/data/notched_beam_small.toml"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // close the reading end at once (like `| head -0`): the first line `check` prints, after
+    // reading the scenario, meets a closed pipe
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(o.status.success(), "{err}");
+}
