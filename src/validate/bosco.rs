@@ -63,6 +63,20 @@ fn per_seed(
     runs.iter().map(|r| (r.seed, f(r))).collect()
 }
 
+/// The first local peak of a run (see [`metrics::first_peak`]).
+fn first_peak_of(run: &SeedRun) -> Result<f64, String> {
+    metrics::first_peak(&run.records, FIRST_PEAK_DROP).ok_or_else(|| {
+        format!(
+            "the load never fell {:.0} % below its running maximum; {}",
+            100.0 * FIRST_PEAK_DROP,
+            run.status()
+        )
+    })
+}
+
+/// Relative drop that ends the first local peak.
+const FIRST_PEAK_DROP: f64 = 0.02;
+
 /// Checks and why-notes of one Bosco case.
 pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>, Vec<Why>) {
     let CaseKind::Bosco { label, k } = &case.kind else {
@@ -124,6 +138,21 @@ pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Ch
         why.extend(why_peak(&c, runs, &stiffness));
         out.push(c);
     }
+    let (first, first_detail) = aggregate(&per_seed(runs, first_peak_of), "kN", 2);
+    out.push(
+        Check::new(
+            SECTION,
+            &format!("{name}: first local peak"),
+            "kN",
+            Target::Info,
+            "the load where it first falls 2 % below its running maximum: the peak a \
+             displacement-driven (explicit) run meets before it jumps over the snap-back that \
+             the implicit path follows; compare Table 2",
+            first,
+        )
+        .with_detail(first_detail)
+        .with_commands(commands.clone()),
+    );
     out.push(stiffness);
     if *k == K_LOW {
         let ductile = expect_ductile(label);

@@ -74,6 +74,18 @@ pub fn cracking_point(records: &[StepRecord]) -> Option<(f64, f64)> {
     None
 }
 
+/// The running maximum of the load when the load first falls `drop` (a fraction) below it.
+pub fn first_peak(records: &[StepRecord], drop: f64) -> Option<f64> {
+    let mut max = f64::NEG_INFINITY;
+    for r in records {
+        max = max.max(r.load_kn);
+        if max > 0.0 && r.load_kn < (1.0 - drop) * max {
+            return Some(max);
+        }
+    }
+    None
+}
+
 /// Cracking load (see [`cracking_point`]).
 pub fn cracking_load(records: &[StepRecord]) -> Option<f64> {
     cracking_point(records).map(|p| p.0)
@@ -187,4 +199,31 @@ pub fn stall(records: &[StepRecord]) -> Option<Stall> {
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn path(loads: &[f64]) -> Vec<StepRecord> {
+        loads
+            .iter()
+            .enumerate()
+            .map(|(i, &l)| StepRecord {
+                step: i + 1,
+                load_kn: l,
+                deflection_mm: 0.01 * (i + 1) as f64,
+                ..StepRecord::default()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn first_peak_is_the_maximum_before_the_first_drop() {
+        // rises to 11.9, snaps back to 11.0 (−7.6 %), rises again to 13.2
+        let r = path(&[5.0, 10.0, 11.9, 11.0, 12.0, 13.2, 2.0]);
+        assert_eq!(first_peak(&r, 0.02), Some(11.9));
+        assert_eq!(first_peak(&r, 0.10), Some(13.2));
+        assert_eq!(first_peak(&path(&[1.0, 2.0, 3.0]), 0.02), None);
+    }
 }
