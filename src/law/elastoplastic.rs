@@ -6,6 +6,10 @@
 
 use super::{with_state, History, Rel, Response, Status};
 
+/// Axial stiffness of a joint on its plateau in the iteration matrix, as a fraction of `k_a`
+/// (the matrix only; forces follow the law).
+pub const PLATEAU_MATRIX_FRACTION: f64 = 1e-3;
+
 /// Component 0 elastic–perfectly plastic with cap `f_max`; components 1, 2 elastic.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElastoPlastic {
@@ -32,12 +36,14 @@ impl ElastoPlastic {
             + 0.5 * self.k[1] * rel[1] * rel[1]
             + 0.5 * self.k[2] * rel[2] * rel[2];
         let flowing = slip != h.slip;
-        // On the plateau the iteration matrix takes the secant from the origin, |F|/|δ| (the
-        // elastic k_a would make the secant iteration stall in the mode of a flowing joint, whose
-        // tangent is zero: AE8 crawled at 1e-5 mm steps once a joint yielded); off it, k_a.
+        // On the plateau the iteration matrix takes a small fraction of k_a, close to the zero
+        // tangent of a flowing joint: with k_a (or the secant |F|/|δ|, ≈ k_a while the plastic
+        // elongation is small) the secant iteration stalls in the mode of the flowing joint —
+        // AE8 crept at 5e-5 mm per step, 10–15 iterations each, once a joint yielded. Off the
+        // plateau (elastic, or unloading from it) k_a.
         let on_plateau = slip != 0.0 && fa.abs() >= self.f_max * (1.0 - 1e-9);
-        let secant_a = if on_plateau && rel[0].abs() > 0.0 {
-            (fa / rel[0]).abs().min(ka)
+        let secant_a = if on_plateau {
+            PLATEAU_MATRIX_FRACTION * ka
         } else {
             ka
         };
@@ -107,7 +113,7 @@ mod tests {
     }
 
     #[test]
-    fn iteration_matrix_takes_the_secant_from_the_origin_on_the_plateau_only() {
+    fn iteration_matrix_softens_on_the_plateau_only() {
         let law = ElastoPlastic {
             k: [1000.0, 10.0, 1.0],
             f_max: 2.0,
@@ -115,12 +121,20 @@ mod tests {
         // elastic: k_a
         let (r, h) = law.respond(&History::default(), [0.001, 0.0, 0.0]);
         assert_eq!(r.secant[0], 1000.0);
-        // flowing at δ = 0.01: |F|/δ = 2/0.01
+        // flowing at δ = 0.01
         let (r, h) = law.respond(&h, [0.01, 0.0, 0.0]);
-        assert_relative_eq!(r.secant[0], 200.0, max_relative = 1e-12);
+        assert_relative_eq!(
+            r.secant[0],
+            PLATEAU_MATRIX_FRACTION * 1000.0,
+            max_relative = 1e-12
+        );
         // still on the plateau at the converged state (evaluated from its own history)
         let (r, h2) = law.respond(&h, [0.01, 0.0, 0.0]);
-        assert_relative_eq!(r.secant[0], 200.0, max_relative = 1e-12);
+        assert_relative_eq!(
+            r.secant[0],
+            PLATEAU_MATRIX_FRACTION * 1000.0,
+            max_relative = 1e-12
+        );
         // unloading from the plateau: elastic again
         let (r, _) = law.respond(&h2, [0.009, 0.0, 0.0]);
         assert_eq!(r.secant[0], 1000.0);
