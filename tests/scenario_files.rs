@@ -142,7 +142,9 @@ fn bosco_geometry_materials_and_plates() {
         );
         assert_eq!(s.solver.max_deflection_mm, 2.0);
         assert_eq!(s.solver.min_load_fraction, 0.05);
-        assert_eq!(s.solver.max_steps, 2000);
+        // plain beams stop within 2000 steps; reinforced ones need more (cracks form one by one)
+        let cap = if case == "ae0" { 2000 } else { 6000 };
+        assert_eq!(s.solver.max_steps, cap, "{case}");
         // ≈ 500 aggregates (paper §3.1) from the fractions 0.12 / 0.16.
         let n: f64 = (0..2).filter_map(|i| s.expected_aggregate_count(i)).sum();
         assert!((420.0..560.0).contains(&n), "{case}: {n} aggregates");
