@@ -96,10 +96,16 @@ fn small_tension_block_gives_e_and_sigma_t_in_a_report() {
         row.contains("`rcdem run tests/data/validate_tension_small.toml --seed 1 --out "),
         "{row}"
     );
+    // the pictures live next to the report (committed with it), not in the run folders
     assert!(
-        md.contains("](runs/validate_tension_small/curves.svg)"),
+        md.contains("](figures/validate_tension_small_curves.svg)"),
         "curves embedded"
     );
-    assert!(tmp.join("runs/validate_tension_small/curves.svg").exists());
+    assert!(tmp.join("figures/validate_tension_small_curves.svg").exists());
+    assert!(
+        md.contains("](figures/validate_tension_small_cracks.svg)"),
+        "cracks embedded"
+    );
+    assert!(tmp.join("figures/validate_tension_small_cracks.svg").exists());
     let _ = std::fs::remove_dir_all(&tmp);
 }
