@@ -101,11 +101,15 @@ fn small_tension_block_gives_e_and_sigma_t_in_a_report() {
         md.contains("](figures/validate_tension_small_curves.svg)"),
         "curves embedded"
     );
-    assert!(tmp.join("figures/validate_tension_small_curves.svg").exists());
+    assert!(tmp
+        .join("figures/validate_tension_small_curves.svg")
+        .exists());
     assert!(
         md.contains("](figures/validate_tension_small_cracks.svg)"),
         "cracks embedded"
     );
-    assert!(tmp.join("figures/validate_tension_small_cracks.svg").exists());
+    assert!(tmp
+        .join("figures/validate_tension_small_cracks.svg")
+        .exists());
     let _ = std::fs::remove_dir_all(&tmp);
 }

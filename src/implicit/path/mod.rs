@@ -483,6 +483,8 @@ pub fn run(
     let mut rising = 0usize;
     let mut back_to_base = 0usize;
     let mut deflection_peak = 0.0f64;
+    // control, whether the step was shrunk, and the iteration count of the last step
+    let mut last_control: Option<(ControlKind, bool, f64)> = None;
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
@@ -791,13 +793,19 @@ pub fn run(
         records.push(rec);
         // step control
         // grow while the iteration count stays at or below n_opt (the count does not fall
-        // below a few however small the step), shrink by (n_opt/n)^½ above it
+        // below a few however small the step), shrink by (n_opt/n)^½ above it — unless the
+        // last shrink of this control did not lower the count: the count is then set by a slowly
+        // contracting mode, not by the step size (AE8 after yield: 12 iterations at every size,
+        // the step shrinking to 1e-5 mm), and the step grows again until a limit rejects it
         let it = conv.iterations.max(1) as f64;
-        let factor = if it <= settings.n_opt as f64 {
+        let insensitive =
+            matches!(last_control, Some((k, shrunk, n)) if k == used_kind && shrunk && it >= n);
+        let factor = if it <= settings.n_opt as f64 || (insensitive && !jumped) {
             1.5
         } else {
             (settings.n_opt as f64 / it).sqrt().clamp(0.5, 1.0)
         };
+        last_control = Some((used_kind, factor < 1.0, it));
         if first {
             first = false;
             dtau = used_size * settings.second_step_ratio;
