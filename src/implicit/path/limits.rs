@@ -4,7 +4,12 @@
 use super::{step_work, Audit, State, StepFailure};
 
 /// A step in which load and deflection both fall is elastic unloading (rejected) when it
-/// dissipates less than this fraction of `|ΔP| |Δδ|` (the energy scale of the step's triangle).
+/// dissipates less than this fraction of `P̄ |Δδ|`, the elastic energy such a step releases to
+/// first order. A snap-back step turns a good part of what it releases into crack growth; a
+/// step that dissipates next to nothing (friction noise) is the beam unloading elastically.
+/// (Against `|ΔP| |Δδ|`, of second order in the step, small unloading steps passed: AE8 seed 1
+/// cycled between 1.47 and 1.57 mm for 2,000 steps, CMOD loading and `local` unloading it, with
+/// no contact damaging.)
 const UNLOADING_DISSIPATION: f64 = 1e-3;
 
 /// A step is rejected when its energy balance error exceeds this fraction of the work so far.
@@ -77,7 +82,7 @@ impl State<'_> {
         );
         if self.lam < lam0
             && defl1 < defl0
-            && d_step <= UNLOADING_DISSIPATION * (self.lam - lam0).abs() * (defl0 - defl1)
+            && d_step <= UNLOADING_DISSIPATION * 0.5 * (self.lam + lam0).abs() * (defl0 - defl1)
         {
             return Err(StepFailure::Limits(format!(
                 "the step unloads elastically (load {:.4e} → {:.4e} N, deflection falls, dissipation {d_step:.2e} N·mm)",
