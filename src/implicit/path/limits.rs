@@ -23,6 +23,34 @@ const TOTAL_ENERGY_TOLERANCE: f64 = 5e-4;
 const MAX_DISPLACEMENT_FRACTION: f64 = 0.05;
 
 impl State<'_> {
+    /// Going back along the path: the load and the deflection fall while nothing dissipates
+    /// (elastic unloading). A snap-back dissipates; a step that only unloads is a control (e.g.
+    /// the opening of a contact that opens as the beam unloads) driving the wrong way. Applied
+    /// also at the last halving level, where the other limits are waived: accepting such a step
+    /// there made AE5 seed 2 loop between a jump and an unloading step for hundreds of steps.
+    pub(super) fn check_unloading(&self, u0: &[f64], lam0: f64) -> Result<(), StepFailure> {
+        let d_step: f64 = self
+            .model
+            .interactions
+            .iter()
+            .map(|i| i.trial.dissipated() - i.committed.dissipated())
+            .sum();
+        let (defl0, defl1) = (
+            self.model.deflection.value(u0),
+            self.model.deflection.value(&self.u),
+        );
+        if self.lam < lam0
+            && defl1 < defl0
+            && d_step <= UNLOADING_DISSIPATION * 0.5 * (self.lam + lam0).abs() * (defl0 - defl1)
+        {
+            return Err(StepFailure::Limits(format!(
+                "the step unloads elastically (load {:.4e} → {:.4e} N, deflection falls, dissipation {d_step:.2e} N·mm)",
+                lam0, self.lam
+            )));
+        }
+        Ok(())
+    }
+
     /// Step limits on new damage (SPEC §5).
     pub(super) fn check_limits(
         &self,
@@ -66,29 +94,7 @@ impl State<'_> {
                 step_error / w
             )));
         }
-        // going back along the path: the load and the deflection fall while nothing dissipates
-        // (elastic unloading). A snap-back dissipates; a step that only unloads is a control
-        // (e.g. the opening of a contact that opens as the beam unloads) driving the wrong way.
-        let d_step = dissipated
-            - self
-                .model
-                .interactions
-                .iter()
-                .map(|i| i.committed.dissipated())
-                .sum::<f64>();
-        let (defl0, defl1) = (
-            self.model.deflection.value(u0),
-            self.model.deflection.value(&self.u),
-        );
-        if self.lam < lam0
-            && defl1 < defl0
-            && d_step <= UNLOADING_DISSIPATION * 0.5 * (self.lam + lam0).abs() * (defl0 - defl1)
-        {
-            return Err(StepFailure::Limits(format!(
-                "the step unloads elastically (load {:.4e} → {:.4e} N, deflection falls, dissipation {d_step:.2e} N·mm)",
-                lam0, self.lam
-            )));
-        }
+        self.check_unloading(u0, lam0)?;
         let umax = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if umax > MAX_DISPLACEMENT_FRACTION * self.size {
             return Err(StepFailure::Limits(format!(

@@ -611,6 +611,7 @@ pub fn run(
                     Ok(c) if level < settings.max_halvings && !first => {
                         st.check_limits(&audit, &u0, lam0).map(|_| c)
                     }
+                    Ok(c) if !first => st.check_unloading(&u0, lam0).map(|_| c),
                     other => other,
                 };
                 match attempt {
