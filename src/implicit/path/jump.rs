@@ -38,8 +38,26 @@ impl State<'_> {
         // on AE8 to 0.4 mm: 540–640 cycles per jump instead of 6,000–50,000, and the energy the
         // damping takes 0.002 J instead of hundreds of mJ (local damping brakes in proportion to
         // the force, so it dissipates through every cycle of the slow approach to equilibrium).
-        let damping = Damping::Adaptive;
-        let r = relax::relax(self.model, &mut dy, &damping, Some(&loading), &stop);
+        let mut r = relax::relax(
+            self.model,
+            &mut dy,
+            &Damping::Adaptive,
+            Some(&loading),
+            &stop,
+        );
+        if !r.converged && !r.diverged {
+            // the adaptive damping can stall (seen once, AE8 with K = 5 at 0.22 mm: ratio 0.5
+            // after 50,000 cycles): the motion goes on from where it is under local damping
+            let local = Damping::Local {
+                alpha: 0.8,
+                sign: crate::explicit::DampingSign::Trial,
+            };
+            let more = relax::relax(self.model, &mut dy, &local, Some(&loading), &stop);
+            r = relax::Relaxed {
+                cycles: r.cycles + more.cycles,
+                ..more
+            };
+        }
         if !r.converged || r.diverged {
             return Err(format!(
                 "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
