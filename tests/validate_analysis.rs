@@ -2,7 +2,8 @@
 //! Table 2, the brittle/ductile verdicts, the K = 5 comparison, and NO DATA for a run that
 //! stopped before its peak.
 
-use rcdem::record::StepRecord;
+mod common;
+use common::curve;
 use rcdem::scenario::Scenario;
 use rcdem::validate::cases::{bosco_cases, Case};
 use rcdem::validate::check::Verdict;
@@ -11,19 +12,6 @@ use rcdem::validate::reference::References;
 use rcdem::validate::runs::SeedRun;
 use rcdem::validate::{analyse, ValidationReport};
 use std::path::{Path, PathBuf};
-
-fn curve(points: &[(f64, f64)]) -> Vec<StepRecord> {
-    points
-        .iter()
-        .enumerate()
-        .map(|(k, &(d, p))| StepRecord {
-            step: k + 1,
-            deflection_mm: d,
-            load_kn: p,
-            ..StepRecord::default()
-        })
-        .collect()
-}
 
 fn seed_run(case: &Case, seed: u64, points: &[(f64, f64)], completed: bool) -> SeedRun {
     let mut s = Scenario::load(&case.scenario).unwrap();

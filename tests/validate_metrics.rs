@@ -2,6 +2,8 @@
 //! values: load at a deflection, work (trapezoids), cracking load, ductility ratio, the
 //! calibration unit conversions, beam theory, and the crack indicators of the shear beams.
 
+mod common;
+use common::curve;
 use rcdem::record::StepRecord;
 use rcdem::validate::bosco::beam_stiffness;
 use rcdem::validate::calibration::{fracture_energy_n_per_m, modulus_gpa, stress_mpa};
@@ -11,19 +13,6 @@ use rcdem::validate::metrics::{
 };
 use rcdem::validate::readback::ContactState;
 use rcdem::validate::shear::{crack_indicators, nominal_shear_mpa, principal_inclination, regions};
-
-fn curve(points: &[(f64, f64)]) -> Vec<StepRecord> {
-    points
-        .iter()
-        .enumerate()
-        .map(|(k, &(d, p))| StepRecord {
-            step: k + 1,
-            deflection_mm: d,
-            load_kn: p,
-            ..StepRecord::default()
-        })
-        .collect()
-}
 
 #[test]
 fn load_and_work_along_a_path_with_a_snap_back() {
@@ -175,4 +164,20 @@ fn stalled_runs_are_recognised() {
         .map(|k| rec(k, 0.002 * k as f64, 10.0 * (-(k as f64) / 50.0).exp(), k))
         .collect();
     assert_eq!(stall(&s), None);
+}
+
+#[test]
+fn first_peak_is_the_maximum_before_the_first_drop() {
+    // rises to 11.9, snaps back to 11.0 (−7.6 %), rises again to 13.2
+    let loads = [5.0, 10.0, 11.9, 11.0, 12.0, 13.2, 2.0];
+    let pts: Vec<(f64, f64)> = loads
+        .iter()
+        .enumerate()
+        .map(|(i, &l)| (0.01 * (i + 1) as f64, l))
+        .collect();
+    let r = curve(&pts);
+    assert_eq!(rcdem::validate::metrics::first_peak(&r, 0.02), Some(11.9));
+    assert_eq!(rcdem::validate::metrics::first_peak(&r, 0.10), Some(13.2));
+    let rising = curve(&[(0.1, 1.0), (0.2, 2.0), (0.3, 3.0)]);
+    assert_eq!(rcdem::validate::metrics::first_peak(&rising, 0.02), None);
 }

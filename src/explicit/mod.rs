@@ -522,11 +522,7 @@ pub fn run_with_report(
         u: dynamics.u.clone(),
         load,
         completed,
-        stop_reason: if failure.is_some() {
-            "solver failure".into()
-        } else {
-            stop_reason
-        },
+        stop_reason: Outcome::stop_reason_of(&failure, stop_reason),
         failure,
         timings,
         factorizations,

@@ -200,30 +200,3 @@ pub fn stall(records: &[StepRecord]) -> Option<Stall> {
     }
     None
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn path(loads: &[f64]) -> Vec<StepRecord> {
-        loads
-            .iter()
-            .enumerate()
-            .map(|(i, &l)| StepRecord {
-                step: i + 1,
-                load_kn: l,
-                deflection_mm: 0.01 * (i + 1) as f64,
-                ..StepRecord::default()
-            })
-            .collect()
-    }
-
-    #[test]
-    fn first_peak_is_the_maximum_before_the_first_drop() {
-        // rises to 11.9, snaps back to 11.0 (−7.6 %), rises again to 13.2
-        let r = path(&[5.0, 10.0, 11.9, 11.0, 12.0, 13.2, 2.0]);
-        assert_eq!(first_peak(&r, 0.02), Some(11.9));
-        assert_eq!(first_peak(&r, 0.10), Some(13.2));
-        assert_eq!(first_peak(&path(&[1.0, 2.0, 3.0]), 0.02), None);
-    }
-}

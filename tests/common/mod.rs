@@ -127,3 +127,17 @@ pub fn patch_law() -> MohrCoulomb {
         0.75,
     )
 }
+
+/// A load–deflection path from `(deflection mm, load kN)` points, one record per point.
+pub fn curve(points: &[(f64, f64)]) -> Vec<rcdem::record::StepRecord> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, &(d, p))| rcdem::record::StepRecord {
+            step: k + 1,
+            deflection_mm: d,
+            load_kn: p,
+            ..Default::default()
+        })
+        .collect()
+}

@@ -180,6 +180,17 @@ pub struct Outcome {
     pub factorizations: usize,
 }
 
+impl Outcome {
+    /// The stop reason of a run: the scenario's criterion, or "solver failure" when one ended it.
+    pub fn stop_reason_of(failure: &Option<SolverError>, criterion: String) -> String {
+        if failure.is_some() {
+            "solver failure".into()
+        } else {
+            criterion
+        }
+    }
+}
+
 /// Why a step attempt failed.
 #[derive(Debug)]
 enum StepFailure {
@@ -892,11 +903,7 @@ pub fn run(
         u: st.u.clone(),
         load: st.lam,
         completed,
-        stop_reason: if failure.is_some() {
-            "solver failure".into()
-        } else {
-            stop_reason
-        },
+        stop_reason: Outcome::stop_reason_of(&failure, stop_reason),
         failure,
         timings: st.timings,
         factorizations,
