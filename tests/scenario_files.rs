@@ -196,6 +196,13 @@ fn bazant_kazemi_geometry_and_steel() {
             (c.friction, c.gf_tension_n_per_m, c.gf_shear_n_per_m),
             (0.2, 10.0, 500.0)
         );
+        // the validation reads the peak and the diagonal crack: stop at half the peak, and
+        // leave room for the flexural cracks that spread contact by contact before it
+        assert_eq!(
+            (s.solver.min_load_fraction, s.solver.max_steps),
+            (0.5, 12000),
+            "{file}"
+        );
         let plates = s.plate_specs();
         assert_eq!(plates.len(), 4);
         let mid = sp.length_mm / 2.0;
