@@ -220,12 +220,20 @@ impl Model {
         if loaded.is_empty() {
             return Err(ModelError::Invalid("no loading plate".into()));
         }
+        // bending supports are a hinge and a roller: the plate turns with the beam end (a plate
+        // held against rotation clamps the end through its non-failing ties); the platens of
+        // the uniaxial tests are held against rotation (no tilting)
+        let bending = matches!(
+            s.loading.kind,
+            LoadingKind::ThreePoint | LoadingKind::FourPoint
+        );
         for (k, pl) in p.plates.iter().enumerate() {
-            match pl.role {
-                PlateRole::Support => fixed[plate0 + k] = [true; 3],
-                PlateRole::Roller => fixed[plate0 + k] = [false, true, true],
-                PlateRole::Load => {}
-            }
+            fixed[plate0 + k] = match (pl.role, bending) {
+                (PlateRole::Support, true) => [true, true, false],
+                (PlateRole::Support, false) => [true; 3],
+                (PlateRole::Roller, _) => [false, true, !bending],
+                (PlateRole::Load, _) => [false; 3],
+            };
         }
         let dir = match s.loading.kind {
             LoadingKind::UniaxialTension => 1.0,
