@@ -124,3 +124,38 @@ fn notched_beam_peak_agrees_with_the_implicit_solver() {
 fn notched_beam_peak_agrees_with_the_implicit_solver_adaptive_damping() {
     check_peak(Damping::Adaptive);
 }
+
+/// Ending a relaxation once its trial state breaks the step limits changes no accepted
+/// increment: the same increments, halvings and jumps, the same peak and dissipation (within
+/// the relaxation tolerance: the masses of an increment come from the secants where the
+/// previous attempt stopped), for fewer cycles.
+#[test]
+fn aborting_on_the_limits_keeps_the_path_and_saves_cycles() {
+    let settle = |abort: bool| {
+        explicit_records(|s| {
+            s.abort_on_limits = abort;
+            s.max_deflection = 0.06;
+        })
+    };
+    let (full, rep_full) = settle(false);
+    let (cut, rep_cut) = settle(true);
+    println!("full relaxations: {rep_full:?}\naborted: {rep_cut:?}");
+    assert!(rep_full.halvings > 5, "the case must halve: {rep_full:?}");
+    assert_eq!(
+        (full.len(), rep_full.halvings, rep_full.dynamic),
+        (cut.len(), rep_cut.halvings, rep_cut.dynamic)
+    );
+    for (a, b) in full.iter().zip(&cut) {
+        assert_eq!(a.step_size, b.step_size);
+    }
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    assert!(rel(peak(&cut), peak(&full)) < 2e-3);
+    let d = |r: &[StepRecord]| r.last().unwrap().dissipated_j;
+    assert!(rel(d(&cut), d(&full)) < 1e-2);
+    assert!(
+        (rep_cut.cycles as f64) < 0.7 * rep_full.cycles as f64,
+        "{} vs {} cycles",
+        rep_cut.cycles,
+        rep_full.cycles
+    );
+}

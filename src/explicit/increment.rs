@@ -50,22 +50,6 @@ pub fn predict(u: &mut [f64], base: &Base, how: Prediction, increment: f64) {
     }
 }
 
-/// The implicit solver's step limits on the trial state (SPEC §5 "Step control"): no damage
-/// grows by more than `max_increment` over its committed value and no contact goes from intact
-/// to broken. Returns what was violated.
-pub fn damage_limits(model: &Model, max_increment: f64) -> Option<String> {
-    for (k, i) in model.interactions.iter().enumerate() {
-        let (d0, d1) = (i.committed.damage, i.trial.damage);
-        if d1 - d0 > max_increment {
-            return Some(format!("damage of interaction {k} grew by {:.3}", d1 - d0));
-        }
-        if d0 == 0.0 && d1 >= 0.999 {
-            return Some(format!("interaction {k} went from intact to broken"));
-        }
-    }
-    None
-}
-
 /// A relaxed increment.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Attempt {

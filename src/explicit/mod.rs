@@ -121,6 +121,10 @@ pub struct ExplicitSettings {
     /// the damage limits (the implicit solver rejects a step that does not converge), and at the
     /// smallest size relaxed as a dynamic jump.
     pub stall_cycles: usize,
+    /// End a relaxation as soon as its trial state breaks the step limits (two checks 250
+    /// cycles apart) instead of relaxing it to the end and halving then (default true): the
+    /// same increments are accepted, for about half the cycles on the small notched beam.
+    pub abort_on_limits: bool,
 }
 
 impl Default for ExplicitSettings {
@@ -142,6 +146,7 @@ impl Default for ExplicitSettings {
             max_halvings: 6,
             dynamic_damage_step: 0.05,
             stall_cycles: 20_000,
+            abort_on_limits: true,
         }
     }
 }
@@ -265,6 +270,9 @@ pub fn run_with_report(
         divergence: 1e4,
         sub_commit: None,
         stall_cycles: settings.stall_cycles,
+        abort_on_limits: settings
+            .abort_on_limits
+            .then_some(settings.max_damage_increment),
     };
     // equilibrium under the dead load alone
     let (u_base, mut work) = if start::has_dead_load(model) {
@@ -273,7 +281,10 @@ pub fn run_with_report(
             &loading,
             &settings.damping,
             &settings.masses,
-            &stop(0.0),
+            &Stop {
+                abort_on_limits: None,
+                ..stop(0.0)
+            },
         );
         report.cycles += r.cycles as u64;
         report.contact_updates += (r.cycles as u64 + 1) * n_inter;
@@ -389,6 +400,10 @@ pub fn run_with_report(
             };
             let stop_here = Stop {
                 sub_commit,
+                abort_on_limits: match dynamic {
+                    true => None,
+                    false => stop(peak).abort_on_limits,
+                },
                 ..stop(peak)
             };
             let att = attempt(
@@ -409,9 +424,10 @@ pub fn run_with_report(
             if att.relaxed.diverged || dynamic {
                 break att;
             }
-            let limits = match att.relaxed.converged {
-                true => increment::damage_limits(model, settings.max_damage_increment),
-                false => Some("no convergence".to_string()),
+            let limits = match (att.relaxed.limits_broken, att.relaxed.converged) {
+                (true, _) => Some("limits broken during the relaxation".to_string()),
+                (false, true) => relax::damage_limits(model, settings.max_damage_increment),
+                (false, false) => Some("no convergence".to_string()),
             };
             match limits {
                 None => break att,

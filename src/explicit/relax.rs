@@ -43,7 +43,17 @@ pub struct Stop {
     /// A relaxation whose best ratio has not improved by 1 % for this many cycles has stalled
     /// (it creeps toward a state that does not exist, past a turning point of the static path).
     pub stall_cycles: usize,
+    /// End the relaxation as soon as the trial state breaks the step limits of
+    /// [`damage_limits`] (with this damage increment) at two checks [`LIMIT_CHECK_CYCLES`] apart:
+    /// such an increment is halved whatever the rest of its relaxation does, so relaxing it on
+    /// (to convergence, or for `stall_cycles` past a turning point) is wasted work. `None` in a
+    /// dynamic jump, which is accepted whatever breaks.
+    pub abort_on_limits: Option<f64>,
 }
+
+/// Cycles between two checks of the step limits during a relaxation (the check is one pass
+/// over the interactions, against this many passes of the cycle itself).
+pub const LIMIT_CHECK_CYCLES: usize = 250;
 
 /// How a relaxation ended.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -70,6 +80,8 @@ pub struct Relaxed {
     pub sub_commits: usize,
     /// Stopped because the ratio stopped improving (see [`Stop::stall_cycles`]).
     pub stalled: bool,
+    /// Stopped because the trial state broke the step limits (see [`Stop::abort_on_limits`]).
+    pub limits_broken: bool,
 }
 
 /// `F_ref = max(|P|, ‖f_ext‖, peak)`, or the contact-force scale when all three are zero.
@@ -103,6 +115,22 @@ pub fn damage_grew(model: &Model, step: f64) -> bool {
         .any(|i| i.trial.damage - i.committed.damage > step)
 }
 
+/// The implicit solver's step limits on the trial state (SPEC §5 "Step control"): no damage
+/// grows by more than `max_increment` over its committed value and no contact goes from intact
+/// to broken. Returns what was violated.
+pub fn damage_limits(model: &Model, max_increment: f64) -> Option<String> {
+    for (k, i) in model.interactions.iter().enumerate() {
+        let (d0, d1) = (i.committed.damage, i.trial.damage);
+        if d1 - d0 > max_increment {
+            return Some(format!("damage of interaction {k} grew by {:.3}", d1 - d0));
+        }
+        if d0 == 0.0 && d1 >= 0.999 {
+            return Some(format!("interaction {k} went from intact to broken"));
+        }
+    }
+    None
+}
+
 /// Relax the current increment from the state in `dynamics` (the caller sets the prescribed
 /// displacements and the start state). The model is left evaluated at the final `u^n`, whose
 /// forces are in `dynamics.f_int`.
@@ -121,6 +149,7 @@ pub fn relax(
     let (mut laws_s, mut integrate_s) = (0.0, 0.0);
     let mut sub_commits = 0;
     let (mut best, mut best_cycle) = (f64::INFINITY, 0usize);
+    let mut strikes = 0usize;
     for cycle in 0..=stop.max_cycles {
         let t = Instant::now();
         let unb = dynamics.forces(model);
@@ -147,6 +176,7 @@ pub fn relax(
             integrate_s,
             sub_commits,
             stalled: false,
+            limits_broken: false,
         };
         if first_ratio.is_nan() {
             first_ratio = r;
@@ -162,6 +192,18 @@ pub fn relax(
         if r <= stop.tolerance && kinetic <= stop.tolerance * unb.stored.abs() {
             out.converged = true;
             return out;
+        }
+        if let Some(max_increment) = stop.abort_on_limits {
+            if cycle > 0 && cycle % LIMIT_CHECK_CYCLES == 0 {
+                strikes = match damage_limits(model, max_increment) {
+                    Some(_) => strikes + 1,
+                    None => 0,
+                };
+                if strikes >= 2 {
+                    out.limits_broken = true;
+                    break;
+                }
+            }
         }
         if r < 0.99 * best {
             best = r;

@@ -33,6 +33,7 @@ impl State<'_> {
             divergence: 1e6,
             sub_commit: Some(0.05),
             stall_cycles: 50_000,
+            abort_on_limits: None,
         };
         // Decision: Underwood's adaptive viscous damping, not Cundall's local damping. Measured
         // on AE8 to 0.4 mm: 540–640 cycles per jump instead of 6,000–50,000, and the energy the
