@@ -181,3 +181,23 @@ fn first_peak_is_the_maximum_before_the_first_drop() {
     let rising = curve(&[(0.1, 1.0), (0.2, 2.0), (0.3, 3.0)]);
     assert_eq!(rcdem::validate::metrics::first_peak(&rising, 0.02), None);
 }
+
+/// The rigid-plastic load of AE5 (2Φ5, f_y 569 MPa, bar 10 mm above the soffit of the 100 mm
+/// beam, span 600 mm, f_c 91.2 MPa, b = 150 mm) by hand: T = 2·π·25/4·569 = 22,345 N,
+/// a = T/(0.85·91.2·150) = 1.922 mm, P_u = 4·T·(90 − 0.961)/600 = 13,264 N.
+#[test]
+fn plastic_load_of_ae5_by_hand() {
+    let s = rcdem::scenario::Scenario::load(std::path::Path::new("scenarios/bosco_1990/ae5.toml"))
+        .unwrap();
+    assert_eq!(s.specimen.thickness_mm, 150.0);
+    let t = 2.0 * std::f64::consts::PI * 25.0 / 4.0 * 569.0;
+    let a = t / (0.85 * 91.2 * 150.0);
+    let expected = 4.0 * t * (90.0 - a / 2.0) / 600.0;
+    assert!((expected - 13_264.0).abs() < 1.0, "{expected}");
+    let p_u = rcdem::validate::bosco::plastic_load(&s).unwrap();
+    assert!((p_u / expected - 1.0).abs() < 1e-12, "{p_u} vs {expected}");
+    let plain =
+        rcdem::scenario::Scenario::load(std::path::Path::new("scenarios/bosco_1990/ae0.toml"))
+            .unwrap();
+    assert!(rcdem::validate::bosco::plastic_load(&plain).is_none());
+}

@@ -32,6 +32,27 @@ pub fn beam_stiffness(e_mpa: f64, nu: f64, span: f64, depth: f64, thickness: f64
     1.0 / (span.powi(3) / (48.0 * e_mpa * i) + span / (4.0 * g * a_s))
 }
 
+/// Rigid-plastic flexural load (N) of a reinforced beam under a central load: every bar at
+/// yield, `T = A_s f_y`, balanced by a rectangular stress block `a = T / (0.85 f_c b)` at the top,
+/// lever arm `z = d − a/2`, `P_u = 4 T z / L` (`f_c` = the bond law's `fck_mpa`). `None` for a
+/// plain beam or a loading without a span.
+pub fn plastic_load(s: &crate::scenario::Scenario) -> Option<f64> {
+    let span = s.loading.span_mm?;
+    let (mut t, mut moment_about_top) = (0.0, 0.0);
+    let mut fc = f64::INFINITY;
+    for r in &s.reinforcement {
+        let force = r.steel_area_mm2() * r.yield_mpa;
+        t += force;
+        moment_about_top += force * (s.specimen.depth_mm - r.y_mm);
+        fc = fc.min(r.fck_mpa);
+    }
+    if t <= 0.0 {
+        return None;
+    }
+    let a = t / (0.85 * fc * s.specimen.thickness_mm);
+    Some(4.0 * (moment_about_top - t * a / 2.0) / span)
+}
+
 /// The peak load (kN) of a run, or why it does not count: a run that stopped while its load was
 /// still rising (without completing) has no peak.
 pub fn peak_of(run: &SeedRun) -> Result<f64, String> {
@@ -156,7 +177,36 @@ pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Ch
     out.push(stiffness);
     if *k == K_LOW {
         let ductile = expect_ductile(label);
-        let (m, d) = aggregate(&per_seed(runs, ductility_of), "", 2);
+        let (m, mut d) = aggregate(&per_seed(runs, ductility_of), "", 2);
+        // the closed-form plastic load and the paper's own ratio of this beam's peak to the
+        // plain beam's, to read the ratio against
+        let p_u = runs
+            .iter()
+            .find_map(|r| r.scenario.as_ref())
+            .and_then(plastic_load);
+        let paper_ratio = match (row, refs.bosco("AE0")) {
+            (Some(r), Some(r0)) if r0.p_num_k0001_kn > 0.0 && *label != "AE0" => {
+                Some((r.p_num_k0001_kn, r0.p_num_k0001_kn))
+            }
+            _ => None,
+        };
+        let mut context = String::new();
+        if let Some(p_u) = p_u {
+            context.push_str(&format!(
+                " The bar's rigid-plastic load 4 A_s f_y (d − a/2) / L is {:.2} kN.",
+                p_u * 1e-3
+            ));
+        }
+        if let Some((p, p0)) = paper_ratio {
+            context.push_str(&format!(
+                " The paper's own Table 2 puts this beam's peak at {p} kN against {p0} kN for the plain \
+                 beam AE0 (ratio {:.2}).",
+                p / p0
+            ));
+        }
+        if let Some(p_u) = p_u {
+            d.push_str(&format!("; plastic load {:.2} kN", p_u * 1e-3));
+        }
         let c = Check::new(
             SECTION,
             &format!(
@@ -180,7 +230,7 @@ pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Ch
                 &format!(
                     "{}. Cracking load = the running maximum when the load first drops {:.0} % below it; a brittle beam \
                      never recovers it, a ductile one carries it to the maximum deflection once the bar takes the \
-                     tension.",
+                     tension.{context}",
                     match &c.verdict {
                         Verdict::NoData(r) => format!("The response was not followed to the end: {r}"),
                         _ => "The steel did not reproduce the paper's response class".to_string(),
