@@ -84,8 +84,8 @@ fn relative(a: f64, b: f64) -> f64 {
 
 /// Run the scenario with both solvers into `out/implicit` and `out/explicit`; write
 /// `bench.json` and `curve_overlay.svg` into `out`. A solver that fails still counts: its
-/// summary (completed = false) is used.
-pub fn run(s: &Scenario, out: &Path) -> Result<BenchReport, JobError> {
+/// summary (completed = false) is used. `threads` as `rcdem run --threads`, for both solvers.
+pub fn run(s: &Scenario, out: &Path, threads: usize) -> Result<BenchReport, JobError> {
     let mut summaries = Vec::new();
     let mut curves = Vec::new();
     for (kind, name) in [
@@ -98,7 +98,7 @@ pub fn run(s: &Scenario, out: &Path) -> Result<BenchReport, JobError> {
             RunOptions {
                 out_dir: dir.clone(),
                 solver: kind,
-                threads: 1,
+                threads,
                 progress: None,
             },
         );

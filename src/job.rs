@@ -137,6 +137,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     let dir = opts.out_dir.clone();
     std::fs::create_dir_all(&dir).map_err(io(&dir))?;
     let (spec, p, mut model) = prepare(s)?;
+    model.threads = opts.threads.max(1);
     write_packing_files(&dir, &spec, &p)?;
     let curve_path = dir.join("curve.csv");
     let curve = CurveWriter::create(&curve_path).map_err(io(&curve_path))?;

@@ -83,6 +83,9 @@ enum Command {
         /// Follow both paths only to this load-point deflection (mm).
         #[arg(long)]
         max_deflection_mm: Option<f64>,
+        /// Threads for factorizations and law updates, both solvers.
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
     },
     /// Run the validation cases (each with two seeds) and write validation/report.md.
     Validate {
@@ -243,7 +246,8 @@ fn dispatch(cli: Cli) -> Result<()> {
             scenario,
             out,
             max_deflection_mm,
-        } => bench(scenario, out, max_deflection_mm),
+            threads,
+        } => bench(scenario, out, max_deflection_mm, threads),
         Command::Validate {
             quick,
             out,
@@ -253,12 +257,20 @@ fn dispatch(cli: Cli) -> Result<()> {
     }
 }
 
-fn bench(scenario: PathBuf, out: Option<PathBuf>, max_deflection_mm: Option<f64>) -> Result<()> {
+fn bench(
+    scenario: PathBuf,
+    out: Option<PathBuf>,
+    max_deflection_mm: Option<f64>,
+    threads: usize,
+) -> Result<()> {
+    if threads > 1 {
+        rayon_threads(threads)?;
+    }
     let mut s = load(&scenario, None)?;
     stop_at(&mut s, max_deflection_mm)?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bench", s.name)));
-    let r =
-        rcdem::bench::run(&s, &dir).with_context(|| format!("bench of {}", scenario.display()))?;
+    let r = rcdem::bench::run(&s, &dir, threads)
+        .with_context(|| format!("bench of {}", scenario.display()))?;
     say!(
         "{}: {} particles, {} contacts, {} DOFs",
         r.scenario,
@@ -314,7 +326,12 @@ fn validate(quick: bool, out: Option<PathBuf>, reuse: bool, report_only: bool) -
     Ok(())
 }
 
+/// `n` threads for the factorizations (faer) and the law updates (rayon's global pool).
 fn rayon_threads(n: usize) -> Result<()> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build_global()
+        .context("starting the thread pool")?;
     faer::set_global_parallelism(faer::Par::rayon(n));
     Ok(())
 }

@@ -68,6 +68,7 @@ impl Model {
         let dead_load = vec![0.0; dofs.n_eq];
         Ok(Model {
             dead_load,
+            threads: 1,
             prescribed,
             bodies,
             dofs,

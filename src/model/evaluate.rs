@@ -2,6 +2,11 @@
 //! status counts.
 
 use super::{Model, FIXED};
+use rayon::prelude::*;
+
+/// Below this many interactions the law updates stay serial (the threads cost more than they
+/// save).
+const PARALLEL_MIN_INTERACTIONS: usize = 1000;
 
 /// Totals of one evaluation.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -17,16 +22,18 @@ pub struct Evaluation {
 impl Model {
     /// Evaluate every interaction at `u` (over the equations) from the converged history, with
     /// the step's damage lock when `lock`; writes the internal force vector into `f_int`.
+    ///
+    /// With `threads > 1` the laws are updated in parallel chunks; the forces are then summed
+    /// in interaction order on one thread, so `f_int` and the totals are the same bit for bit.
     pub fn evaluate(&mut self, u: &[f64], lock: bool, f_int: &mut [f64]) -> Evaluation {
-        f_int.fill(0.0);
-        let mut ev = Evaluation::default();
         let Model {
             interactions,
             dofs,
             prescribed,
+            threads,
             ..
         } = self;
-        for i in interactions.iter_mut() {
+        let update = |i: &mut crate::interaction::Interaction| {
             let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
             let (pa, pb) = (prescribed[i.a], prescribed[i.b]);
             let mut d = [0.0; 6];
@@ -34,10 +41,24 @@ impl Model {
                 d[k] = if ea[k] == FIXED { pa[k] } else { u[ea[k]] };
                 d[k + 3] = if eb[k] == FIXED { pb[k] } else { u[eb[k]] };
             }
-            let r = i.evaluate(&d, lock);
+            i.evaluate(&d, lock);
+        };
+        if *threads > 1 && interactions.len() >= PARALLEL_MIN_INTERACTIONS {
+            let chunk = interactions.len().div_ceil(*threads);
+            interactions
+                .par_chunks_mut(chunk)
+                .for_each(|c| c.iter_mut().for_each(update));
+        } else {
+            interactions.iter_mut().for_each(update);
+        }
+        f_int.fill(0.0);
+        let mut ev = Evaluation::default();
+        for i in interactions.iter() {
+            let r = &i.response;
             ev.stored += r.stored;
             ev.damaging += r.status.damaging as usize;
             ev.slipping += r.status.slipping as usize;
+            let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
             let f = i.forces();
             for k in 0..3 {
                 if ea[k] != FIXED {

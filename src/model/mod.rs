@@ -95,6 +95,9 @@ pub struct Model {
     pub prescribed: Vec<[f64; 3]>,
     /// Constant (dead) load over the equations, applied in full from the start (N, N·mm).
     pub dead_load: Vec<f64>,
+    /// Threads for the law updates of [`Model::evaluate`] (1 = serial; the result is the same
+    /// bit for bit at any count).
+    pub threads: usize,
 }
 
 impl Model {
