@@ -145,6 +145,13 @@ impl Observer for NoObserver {
     }
 }
 
+/// The iteration count steps are sized for rises above n_opt at most to this multiple of it.
+const MAX_TARGET_FACTOR: f64 = 3.0;
+
+/// The target rises only above this multiple of n_opt (a count that alternates about n_opt,
+/// 9 and 11, is step-size control at work, not a floor).
+const INSENSITIVE_FACTOR: f64 = 1.3;
+
 /// Seconds per phase, and the work spent on attempts that were rejected.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Timings {
@@ -496,6 +503,9 @@ pub fn run(
     let mut deflection_peak = 0.0f64;
     // control, whether the step was shrunk, and the iteration count of the last step
     let mut last_control: Option<(ControlKind, bool, f64)> = None;
+    // the iteration count the steps are sized for: n_opt, raised to the count a shrink failed
+    // to lower (a floor set by a slowly contracting mode, not by the step size)
+    let mut n_target = settings.n_opt as f64;
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
@@ -804,18 +814,29 @@ pub fn run(
         obs.on_step(st.model, &st.u, &rec, new_peak)?;
         records.push(rec);
         // step control
-        // grow while the iteration count stays at or below n_opt (the count does not fall
-        // below a few however small the step), shrink by (n_opt/n)^½ above it — unless the
-        // last shrink of this control did not lower the count: the count is then set by a slowly
-        // contracting mode, not by the step size (AE8 after yield: 12 iterations at every size,
-        // the step shrinking to 1e-5 mm), and the step grows again until a limit rejects it
+        // grow while the iteration count stays at or below the target, shrink by
+        // (target/n)^½ above it. The target starts at n_opt; when a shrink of this control did
+        // not lower the count, the count is set by a slowly contracting mode, not by the step
+        // size, and the target rises to it (at most MAX_TARGET_FACTOR · n_opt): with n_opt alone
+        // AE8 after yield alternated one growth and one shrink at 14–25 iterations per step and
+        // crept at 3e-5 mm per step to the step cap. The secant iteration contracts linearly, so
+        // its count grows only with the logarithm of the step. The target falls back to n_opt
+        // after a jump or a change of control.
         let it = conv.iterations.max(1) as f64;
+        let same_control = matches!(last_control, Some((k, ..)) if k == used_kind);
         let insensitive =
-            matches!(last_control, Some((k, shrunk, n)) if k == used_kind && shrunk && it >= n);
-        let factor = if it <= settings.n_opt as f64 || (insensitive && !jumped) {
+            matches!(last_control, Some((_, shrunk, n)) if same_control && shrunk && it >= n);
+        if jumped || !same_control {
+            n_target = settings.n_opt as f64;
+        } else if insensitive && it > INSENSITIVE_FACTOR * settings.n_opt as f64 {
+            n_target = n_target
+                .max(it)
+                .min(MAX_TARGET_FACTOR * settings.n_opt as f64);
+        }
+        let factor = if it <= n_target || (insensitive && !jumped) {
             1.5
         } else {
-            (settings.n_opt as f64 / it).sqrt().clamp(0.5, 1.0)
+            (n_target / it).sqrt().clamp(0.5, 1.0)
         };
         last_control = Some((used_kind, factor < 1.0, it));
         if first {
