@@ -15,6 +15,7 @@ pub mod error;
 pub mod explicit;
 pub mod implicit;
 pub mod interaction;
+pub mod interrupt;
 pub mod job;
 pub mod law;
 pub mod model;

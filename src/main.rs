@@ -107,7 +107,26 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match dispatch(cli) {
+    // SIGINT / SIGTERM: the solver stops before its next step and writes everything (a second
+    // signal ends the program at once)
+    let handler = ctrlc::set_handler(|| {
+        if rcdem::interrupt::requested() {
+            std::process::exit(130);
+        }
+        rcdem::interrupt::request();
+    });
+    if let Err(e) = handler {
+        eprintln!("warning: no signal handler ({e}); an interrupted run keeps only its curve");
+    }
+    let result = dispatch(cli);
+    if rcdem::interrupt::requested() {
+        if let Err(e) = &result {
+            eprintln!("error: {e:#}");
+        }
+        eprintln!("interrupted: the results up to the last converged step are written");
+        return ExitCode::from(130);
+    }
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");

@@ -367,6 +367,10 @@ pub fn run_with_report(
     let mut failure = None;
 
     for step in 1..=settings.max_steps {
+        if crate::interrupt::requested() {
+            stop_reason = crate::interrupt::STOP_REASON.to_string();
+            break;
+        }
         if settings.max_deflection.is_finite() && settings.max_deflection > delta0 {
             size = size.min(settings.max_deflection - delta0);
         }

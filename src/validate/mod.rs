@@ -330,7 +330,8 @@ pub fn run_cases(
                 });
             }
             let done = opts.reuse && dir.join("summary.json").exists();
-            let r = if opts.report_only {
+            // after an interruption the remaining runs are read as they are on disk
+            let r = if opts.report_only || crate::interrupt::requested() {
                 let mut r = runs::read_seed(case, seed, &opts.root, &opts.out_dir);
                 if r.summary.is_none() && r.records.is_empty() {
                     r.error = Some(format!(

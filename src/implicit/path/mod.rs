@@ -511,6 +511,10 @@ pub fn run(
     let mut failure = None;
 
     'steps: for step in 1..=settings.max_steps {
+        if crate::interrupt::requested() {
+            stop_reason = crate::interrupt::STOP_REASON.to_string();
+            break;
+        }
         let u0 = st.u.clone();
         let lam0 = st.lam;
         let damaged_now = st
