@@ -48,7 +48,7 @@ fn sigterm_keeps_the_results_and_exits_130() {
     let rows = std::fs::read_to_string(&curve).unwrap().lines().count() as u64;
     assert_eq!(rows, steps + 1, "curve rows and summary steps");
     assert!(
-        steps >= 5 && steps < 90,
+        (5..90).contains(&steps),
         "{steps} steps: the run was not stopped early"
     );
     assert!(out.join("cracks.svg").exists() && out.join("curve.svg").exists());
