@@ -3,18 +3,28 @@
 //! the path.
 
 use super::State;
+use crate::implicit::constraint::{Constraint, ControlKind};
 
-/// Unbalanced-force ratio (in F_ref) at which a dynamic jump stops: the next implicit step
-/// starts from there and removes the rest of the residual (1e-5 took four times the cycles on
-/// AE8, most of them in the slow tail of the damped relaxation).
+/// Unbalanced-force ratio (in F_ref) at which the dynamic relaxation of a jump stops; the
+/// secant iteration at the reached plate position removes the rest (1e-5 took four times the
+/// cycles on AE8, most of them in the slow tail of the damped relaxation).
 const JUMP_TOLERANCE: f64 = 1e-3;
 
 impl State<'_> {
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
     /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
-    /// committed whenever a damage has grown by 0.05, to the next static equilibrium. Returns the
-    /// cycles; the model is left at the new state (committed by the caller).
-    pub(super) fn snap_through(&mut self, push: f64, peak: f64) -> Result<(usize, f64), String> {
+    /// committed whenever a damage has grown by 0.05, to the next static equilibrium, which the
+    /// secant iteration then completes at the plate position reached (so that the next step starts
+    /// from equilibrium: from the relaxation's residual, the energy balance of that step was off
+    /// by up to 1.9e-3 W on AE0, where the limits of the last halving level are waived). Returns
+    /// the cycles plus iterations and the final residual; the model is left at the new state
+    /// (committed by the caller).
+    pub(super) fn snap_through(
+        &mut self,
+        step: usize,
+        push: f64,
+        peak: f64,
+    ) -> Result<(usize, f64), String> {
         use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, Dynamics};
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
         let mut dy = Dynamics::new(self.model, &loading.equations());
@@ -69,6 +79,21 @@ impl State<'_> {
         self.lam = r.load;
         self.evaluate_current(false);
         self.factored_at = None;
-        Ok((r.cycles, r.ratio))
+        let (u_j, lam_j) = (self.u.clone(), self.lam);
+        let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
+        match self.try_step(step, &hold, 0.0, &u_j, lam_j, false) {
+            Ok(c) => {
+                self.factored_at = None;
+                Ok((r.cycles + c.iterations, c.residual))
+            }
+            Err(_) => {
+                // the relaxed state stands (the next step removes its residual)
+                self.u.copy_from_slice(&u_j);
+                self.lam = lam_j;
+                self.evaluate_current(false);
+                self.factored_at = None;
+                Ok((r.cycles, r.ratio))
+            }
+        }
     }
 }

@@ -681,7 +681,7 @@ pub fn run(
                     .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
                 let peak = st.peak;
                 let t_jump = Instant::now();
-                let jump = st.snap_through(push, peak);
+                let jump = st.snap_through(step, push, peak);
                 st.timings.jumps += t_jump.elapsed().as_secs_f64();
                 match jump {
                     Ok((cycles, ratio)) => {
