@@ -108,7 +108,14 @@ fn a_diagonal_crack_in_a_shear_span_is_recognised() {
         .collect();
     contacts.extend((0..10).map(|k| c(182.88, 2.0 + 3.0 * k as f64, 0.01)));
     contacts.push(c(100.0, 20.0, 0.0)); // uncracked contact in the other span
-    let ind = crack_indicators(&contacts, &r).unwrap();
+    let ind = crack_indicators(&contacts, &r, None).unwrap();
+    assert_eq!(ind.inclination_above_deg, None);
+    // a splitting crack along the bar (y = 3 mm) from the foot of the diagonal toward the
+    // support tilts the principal axis of the span; above y = 4 mm the diagonal alone remains
+    contacts.extend((1..=25).map(|k| c(230.0 - 1.0 * k as f64, 3.0, 0.05)));
+    let split = crack_indicators(&contacts, &r, Some(4.0)).unwrap();
+    assert!(split.inclination_deg.unwrap() < 30.0, "{split:?}");
+    assert!((split.inclination_above_deg.unwrap() - 35.0).abs() < 1e-6);
     assert!(
         (ind.shear_share - 1.0 / 1.1).abs() < 1e-12,
         "{}",

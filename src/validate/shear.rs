@@ -72,13 +72,21 @@ pub struct CrackIndicators {
     pub shear_share: f64,
     /// Inclination of the main crack of the more opened shear span (degrees).
     pub inclination_deg: Option<f64>,
+    /// The same over the contacts above `y_above` only (the bar level and one filler diameter
+    /// when given): without the splitting crack that runs along the bar from a diagonal crack to
+    /// the support, which pulls the principal axis toward the horizontal.
+    pub inclination_above_deg: Option<f64>,
     /// Contacts with damage ≥ 0.5 in the shear spans and in the constant-moment region.
     pub damaged_shear: usize,
     pub damaged_moment: usize,
 }
 
 /// The crack indicators of `contacts` for the [`regions`] `r`.
-pub fn crack_indicators(contacts: &[ContactState], r: &[(f64, f64); 3]) -> Option<CrackIndicators> {
+pub fn crack_indicators(
+    contacts: &[ContactState],
+    r: &[(f64, f64); 3],
+    y_above: Option<f64>,
+) -> Option<CrackIndicators> {
     let inside = |c: &ContactState, k: usize| (r[k].0..r[k].1).contains(&c.x[0]);
     let sum = |k: usize| {
         contacts
@@ -109,9 +117,14 @@ pub fn crack_indicators(contacts: &[ContactState], r: &[(f64, f64); 3]) -> Optio
             .filter(|c| inside(c, k) && c.damage >= 0.5)
             .count()
     };
+    let above: Vec<([f64; 2], f64)> = match y_above {
+        Some(y) => pts.iter().copied().filter(|p| p.0[1] > y).collect(),
+        None => Vec::new(),
+    };
     Some(CrackIndicators {
         shear_share: (left + right) / total,
         inclination_deg: principal_inclination(&pts),
+        inclination_above_deg: principal_inclination(&above),
         damaged_shear: damaged(0) + damaged(2),
         damaged_moment: damaged(1),
     })
@@ -132,8 +145,19 @@ pub fn run_indicators(run: &SeedRun) -> Result<CrackIndicators, String> {
     };
     let file = last_contacts_file(&run.dir.join("vtk")).map_err(|e| e.to_string())?;
     let contacts = read_contacts(&file).map_err(|e| e.to_string())?;
-    crack_indicators(&contacts, &regions(s.specimen.length_mm, span, spacing))
-        .ok_or_else(|| "no open crack in the span".to_string())
+    // the bar level plus one filler diameter: above it, the web where a diagonal crack runs
+    let y_above = s
+        .reinforcement
+        .iter()
+        .map(|b| b.y_mm + b.diameter_mm / 2.0)
+        .fold(None, |m: Option<f64>, y| Some(m.map_or(y, |m| m.max(y))))
+        .map(|y| y + s.packing.filler_diameter_mm);
+    crack_indicators(
+        &contacts,
+        &regions(s.specimen.length_mm, span, spacing),
+        y_above,
+    )
+    .ok_or_else(|| "no open crack in the span".to_string())
 }
 
 /// Nominal shear strength (MPa) of a total load `P` (kN): `v = (P/2) / (b d)`.
@@ -257,7 +281,20 @@ pub fn case_checks(
             (*s, a)
         })
         .collect();
-    let (m, d) = aggregate(&angle, "°", 1);
+    let (m, mut d) = aggregate(&angle, "°", 1);
+    let above: Vec<String> = ind
+        .iter()
+        .filter_map(|(s, i)| {
+            let a = i.as_ref().ok()?.inclination_above_deg?;
+            Some(format!("seed {s}: {a:.1}°"))
+        })
+        .collect();
+    if !above.is_empty() {
+        d.push_str(&format!(
+            "; above the bar (without a splitting crack along it): {}",
+            above.join(", ")
+        ));
+    }
     let c = Check::new(
         SECTION,
         &format!("{name}: inclination of the main shear-span crack"),
@@ -279,8 +316,11 @@ fn why_crack(c: &Check) -> Option<Why> {
         Verdict::NoData(r) => Some(Why::new(c, &format!("No final crack pattern to read: {r}."))),
         Verdict::Miss => Some(Why::new(
             c,
-            "The widest cracks of the final state are not a diagonal crack in a shear span: the failure was flexural \
-             (cracks in the constant-moment region) or the run ended before the diagonal crack opened.",
+            "The opened contacts of the shear span do not line up at a diagonal's inclination: the failure was \
+             flexural (cracks in the constant-moment region), the run ended before the diagonal crack opened, or a \
+             splitting crack along the bar (from the diagonal crack toward the support) pulls the principal axis \
+             toward the horizontal — the detail gives the inclination above the bar, and the report's crack picture \
+             shows which.",
         )),
         _ => None,
     }
