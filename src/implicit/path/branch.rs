@@ -8,6 +8,13 @@ use crate::implicit::constraint::Constraint;
 /// another crack (branch selection, `State::localize`).
 const LOCALIZATION_RADIUS: f64 = 4.0;
 
+/// After this many branch-selection re-solves in a row that were not taken, only every this
+/// many-th eligible step re-solves (until one is taken). On AE8 to 1.49 mm none of 909
+/// re-solves was taken and they cost 11,347 of the 57,436 iterations; on the notched beam and
+/// AE0 none was taken either. A re-solve that is not taken leaves the step as it was, so
+/// skipping it changes no path.
+const LOCALIZE_BACKOFF: usize = 20;
+
 impl State<'_> {
     /// Branch selection at competing cracks. When the converged step has damage growing in
     /// contacts far apart, the secant iteration may have followed the unstable branch on which
@@ -54,6 +61,12 @@ impl State<'_> {
         if far.is_empty() {
             return None;
         }
+        self.localize_misses += 1;
+        if self.localize_misses > LOCALIZE_BACKOFF
+            && !self.localize_misses.is_multiple_of(LOCALIZE_BACKOFF)
+        {
+            return None;
+        }
         let (u_sol, lam_sol) = (self.u.clone(), self.lam);
         self.model.rollback();
         for &k in &far {
@@ -70,6 +83,9 @@ impl State<'_> {
                 .all(|&k| !self.model.interactions[k].response.status.damaging);
             (unloads && self.check_limits(audit, u0, lam0).is_ok()).then_some(c)
         });
+        if accepted.is_some() {
+            self.localize_misses = 0;
+        }
         if accepted.is_none() {
             self.model.rollback();
             self.u.copy_from_slice(&u_sol);

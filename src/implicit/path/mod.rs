@@ -243,6 +243,8 @@ struct State<'a> {
     monotone_cmod: bool,
     /// Size of the assembly (largest extent of the body centres), mm.
     size: f64,
+    /// Branch-selection re-solves that failed since the last one that was taken.
+    localize_misses: usize,
 }
 
 impl<'a> State<'a> {
@@ -427,6 +429,7 @@ pub fn run(
             .unwrap_or(false),
         monotone_cmod: false,
         size,
+        localize_misses: 0,
     };
     // force scale: a thousandth of the mean contact strength
     st.f_scale = 1e-3 * st.model.mean_contact_strength().unwrap_or(1.0);
