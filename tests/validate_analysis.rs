@@ -158,3 +158,17 @@ fn a_run_stopped_on_a_rising_load_has_no_peak_and_a_wrong_class_is_a_miss() {
         .iter()
         .any(|w| w.quantity.starts_with("AE0, K = 0.001: final load")));
 }
+
+/// A run that did not complete has gone through its peak only if the load later fell below
+/// 85 % of it (the drop of one more crack is not the peak); a completed run already at 1 %.
+#[test]
+fn an_incomplete_run_needs_a_real_drop_to_have_a_peak() {
+    use rcdem::validate::calibration::{peak_reached, INCOMPLETE_POST_PEAK};
+    let case = &bosco_cases()[0];
+    let small_drop = [(0.0, 0.0), (0.1, 2.73), (0.11, 2.56)];
+    let real_drop = [(0.0, 0.0), (0.1, 5.24), (0.12, 4.29)];
+    assert!(2.56 / 2.73 > INCOMPLETE_POST_PEAK && 4.29 / 5.24 < INCOMPLETE_POST_PEAK);
+    assert!(!peak_reached(&seed_run(case, 1, &small_drop, false)));
+    assert!(peak_reached(&seed_run(case, 1, &small_drop, true)));
+    assert!(peak_reached(&seed_run(case, 1, &real_drop, false)));
+}

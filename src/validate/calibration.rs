@@ -36,13 +36,26 @@ pub fn fracture_energy_n_per_m(dissipated_j: f64, width_mm: f64, thickness_mm: f
     dissipated_j / (width_mm * thickness_mm * 1e-6)
 }
 
-/// Whether a curve went through its peak: some later record carries less than 99 % of it.
+/// A run that did not complete (interrupted, step cap, solver failure) has gone through its
+/// peak only if its load later fell below this fraction of it: the drop of one more flexural
+/// crack (Bažant–Kazemi d = 60.96 mm, interrupted at 2.73 kN before its peak, had fallen to
+/// 94 %) is not the peak.
+pub const INCOMPLETE_POST_PEAK: f64 = 0.85;
+
+/// Whether a curve went through its peak: some later record carries less than 99 % of it (a
+/// completed run, whose stop criteria end it after its peak), or less than
+/// [`INCOMPLETE_POST_PEAK`] of it (a run that did not complete).
 pub fn peak_reached(run: &SeedRun) -> bool {
     let Some((p, _)) = super::metrics::peak(&run.records) else {
         return false;
     };
     let k = run.records.iter().position(|r| r.load_kn == p).unwrap_or(0);
-    run.records[k..].iter().any(|r| r.load_kn < 0.99 * p)
+    let fraction = if run.completed() {
+        0.99
+    } else {
+        INCOMPLETE_POST_PEAK
+    };
+    run.records[k..].iter().any(|r| r.load_kn < fraction * p)
 }
 
 /// Geometry `(b, h, t)` of a run's scenario.
