@@ -167,7 +167,7 @@ fn an_incomplete_run_needs_a_real_drop_to_have_a_peak() {
     let case = &bosco_cases()[0];
     let small_drop = [(0.0, 0.0), (0.1, 2.73), (0.11, 2.56)];
     let real_drop = [(0.0, 0.0), (0.1, 5.24), (0.12, 4.29)];
-    assert!(2.56 / 2.73 > INCOMPLETE_POST_PEAK && 4.29 / 5.24 < INCOMPLETE_POST_PEAK);
+    const { assert!(2.56 / 2.73 > INCOMPLETE_POST_PEAK && 4.29 / 5.24 < INCOMPLETE_POST_PEAK) };
     assert!(!peak_reached(&seed_run(case, 1, &small_drop, false)));
     assert!(peak_reached(&seed_run(case, 1, &small_drop, true)));
     assert!(peak_reached(&seed_run(case, 1, &real_drop, false)));
