@@ -309,7 +309,7 @@ fn why_peak(c: &Check, runs: &[&SeedRun], stiffness: &Check) -> Option<Why> {
                 &format!(
                     "The mean peak is {:+.1} % off. {} Initial stiffness {} ({}). The cracking peak is set by the \
                      contact strengths and the network (compare the calibration σ_t); the reinforced peaks add the bar \
-                     yield force and the bond stiffness K through the lever arm.",
+                     yield force and the bond stiffness K through the lever arm.{}",
                     100.0 * deviation(m, reference),
                     if incomplete.is_empty() {
                         "All runs completed.".to_string()
@@ -317,7 +317,19 @@ fn why_peak(c: &Check, runs: &[&SeedRun], stiffness: &Check) -> Option<Why> {
                         format!("Runs not completed: {}.", incomplete.join("; "))
                     },
                     stiffness.measured.value().map(|v| format!("{v:.1} kN/mm")).unwrap_or_else(|| "n/a".into()),
-                    stiffness.detail
+                    stiffness.detail,
+                    match runs.iter().find_map(|r| r.scenario.as_ref()).and_then(plastic_load) {
+                        Some(p_u) => format!(
+                            " The bar's rigid-plastic load 4 A_s f_y (d − a/2) / L is {:.2} kN: the measured peak is {:+.0} % \
+                             from it, the target {:+.0} % (a section with an open crack carries no more than that; a \
+                             peak above it needs concrete tension across the crack, a cracking load above it is the \
+                             cracking peak itself).",
+                            p_u * 1e-3,
+                            100.0 * deviation(m, p_u * 1e-3),
+                            100.0 * deviation(reference, p_u * 1e-3)
+                        ),
+                        None => String::new(),
+                    }
                 ),
             ))
         }
