@@ -92,7 +92,10 @@ fn synthetic() -> ValidationReport {
             section: "Calibration — Table 1".into(),
             case_id: "table1_tension".into(),
             curves: Some(PathBuf::from("/r/validation/runs/table1_tension/curves.svg")),
-            cracks: Some(PathBuf::from("/r/validation/runs/table1_tension/seed1/cracks.svg")),
+            cracks: Some((
+                PathBuf::from("/r/validation/runs/table1_tension/seed1/cracks.svg"),
+                1,
+            )),
         }],
         report_path: PathBuf::from("/r/validation/report.md"),
         wall_s: 30.0,
@@ -131,7 +134,7 @@ fn the_report_marks_a_number_inside_its_target_pass_and_one_outside_miss() {
     assert!(md.contains("source tree `abc1234-dirty`"), "{md}");
     assert!(md.contains("](runs/table1_tension/curves.svg)"), "{md}");
     assert!(
-        md.contains("](runs/table1_tension/seed1/cracks.svg)"),
+        md.contains("final cracks, seed 1](runs/table1_tension/seed1/cracks.svg)"),
         "{md}"
     );
     assert!(

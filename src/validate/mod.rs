@@ -210,7 +210,8 @@ pub struct Figure {
     pub section: String,
     pub case_id: String,
     pub curves: Option<PathBuf>,
-    pub cracks: Option<PathBuf>,
+    /// The crack picture and the seed it is of.
+    pub cracks: Option<(PathBuf, u64)>,
 }
 
 /// Everything the validation found.
@@ -395,7 +396,7 @@ fn section_of(case: &Case) -> String {
 
 /// Checks, why-notes, runs and figures of a set of finished runs (figures are written into
 /// `figures_dir`: `<case>_curves.svg`, the seeds overlaid, and `<case>_cracks.svg`, a copy of
-/// the first seed's crack picture, so that the report's pictures do not depend on the run
+/// the crack picture of the first seed that has one, so that the report's pictures do not depend on the run
 /// folders).
 pub fn analyse(
     cases: &[Case],
@@ -502,15 +503,16 @@ fn figure(case: &Case, runs: &[&SeedRun], dir: &Path) -> Result<Figure, Validate
         crate::output::curve::write_overlay_svg(&path, &title, &curves).map_err(io(&path))?;
         Some(path)
     };
+    // the first seed that has a crack picture (a run killed without a summary has none)
     let cracks = match runs
-        .first()
-        .map(|r| r.dir.join("cracks.svg"))
-        .filter(|p| p.exists())
+        .iter()
+        .map(|r| (r.dir.join("cracks.svg"), r.seed))
+        .find(|(p, _)| p.exists())
     {
-        Some(src) => {
+        Some((src, seed)) => {
             let dst = dir.join(format!("{}_cracks.svg", case.id));
             std::fs::copy(&src, &dst).map_err(io(&dst))?;
-            Some(dst)
+            Some((dst, seed))
         }
         None => None,
     };

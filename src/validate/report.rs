@@ -244,9 +244,9 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
                     relative_path(report_dir, p)
                 ));
             }
-            if let Some(p) = &f.cracks {
+            if let Some((p, seed)) = &f.cracks {
                 s.push_str(&format!(
-                    "![{} final cracks, first seed]({})\n\n",
+                    "![{} final cracks, seed {seed}]({})\n\n",
                     f.case_id,
                     relative_path(report_dir, p)
                 ));
