@@ -43,30 +43,51 @@ impl Model {
             }
             i.evaluate(&d, lock);
         };
+        let mut ev = Evaluation::default();
+        f_int.fill(0.0);
+        let mut add = |f: &[f64; 6], eqs: &[usize; 6], r: (f64, bool, bool)| {
+            ev.stored += r.0;
+            ev.damaging += r.1 as usize;
+            ev.slipping += r.2 as usize;
+            for k in 0..6 {
+                if eqs[k] != FIXED {
+                    f_int[eqs[k]] += f[k];
+                }
+            }
+        };
+        let eqs_of = |i: &crate::interaction::Interaction| {
+            let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
+            [ea[0], ea[1], ea[2], eb[0], eb[1], eb[2]]
+        };
         if *threads > 1 && interactions.len() >= PARALLEL_MIN_INTERACTIONS {
+            // the parallel pass leaves each interaction's forces, equations and totals in a
+            // compact buffer, which the serial sum reads in interaction order
             let chunk = interactions.len().div_ceil(*threads);
+            let mut out = vec![([0.0; 6], [0usize; 6], (0.0, false, false)); interactions.len()];
             interactions
                 .par_chunks_mut(chunk)
-                .for_each(|c| c.iter_mut().for_each(update));
+                .zip(out.par_chunks_mut(chunk))
+                .for_each(|(c, o)| {
+                    for (i, slot) in c.iter_mut().zip(o.iter_mut()) {
+                        update(i);
+                        let r = &i.response;
+                        *slot = (
+                            i.forces(),
+                            eqs_of(i),
+                            (r.stored, r.status.damaging, r.status.slipping),
+                        );
+                    }
+                });
+            for (f, eqs, r) in &out {
+                add(f, eqs, *r);
+            }
         } else {
-            interactions.iter_mut().for_each(update);
-        }
-        f_int.fill(0.0);
-        let mut ev = Evaluation::default();
-        for i in interactions.iter() {
-            let r = &i.response;
-            ev.stored += r.stored;
-            ev.damaging += r.status.damaging as usize;
-            ev.slipping += r.status.slipping as usize;
-            let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
-            let f = i.forces();
-            for k in 0..3 {
-                if ea[k] != FIXED {
-                    f_int[ea[k]] += f[k];
-                }
-                if eb[k] != FIXED {
-                    f_int[eb[k]] += f[k + 3];
-                }
+            // one pass: each interaction is updated and summed while it is in cache
+            for i in interactions.iter_mut() {
+                update(i);
+                let r = &i.response;
+                let totals = (r.stored, r.status.damaging, r.status.slipping);
+                add(&i.forces(), &eqs_of(i), totals);
             }
         }
         ev
