@@ -3,9 +3,23 @@
 
 use std::path::PathBuf;
 use std::process::Command;
+use std::time::{Duration, Instant};
 
 fn rcdem() -> Command {
     Command::new(env!("CARGO_BIN_EXE_rcdem"))
+}
+
+/// `rcdem run` of the small notched beam into `out`, quiet.
+fn notched_beam_run(out: &std::path::Path) -> Command {
+    let mut c = rcdem();
+    c.args([
+        "run",
+        "tests/data/notched_beam_small.toml",
+        "--quiet",
+        "--out",
+    ])
+    .arg(out);
+    c
 }
 
 fn temp_dir(name: &str) -> PathBuf {
@@ -17,16 +31,7 @@ fn temp_dir(name: &str) -> PathBuf {
 #[test]
 fn run_writes_every_output_file() {
     let out = temp_dir("run");
-    let status = rcdem()
-        .args([
-            "run",
-            "tests/data/notched_beam_small.toml",
-            "--quiet",
-            "--out",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let status = notched_beam_run(&out).output().unwrap();
     assert!(
         status.status.success(),
         "{}",
@@ -159,4 +164,47 @@ fn a_closed_pipe_ends_check_quietly_not_with_a_panic() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!err.contains("panicked"), "{err}");
     assert!(o.status.success(), "{err}");
+}
+
+/// SIGTERM during a run: the solver stops before its next step and writes the summary (not
+/// completed, the interruption as stop reason), the pictures and the curve up to the last
+/// converged step; the program exits with 130.
+#[test]
+fn sigterm_keeps_the_results_and_exits_130() {
+    let out = temp_dir("interrupt");
+    let mut child = notched_beam_run(&out).spawn().unwrap();
+    // wait for a few converged steps
+    let curve = out.join("curve.csv");
+    let t0 = Instant::now();
+    loop {
+        let rows = std::fs::read_to_string(&curve)
+            .map(|s| s.lines().count())
+            .unwrap_or(0);
+        if rows > 5 {
+            break;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(60), "no steps written");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let kill = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "{status:?}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["completed"], false);
+    let reason = summary["stop_reason"].as_str().unwrap();
+    assert!(reason.contains("interrupted"), "{reason}");
+    let steps = summary["steps"].as_u64().unwrap();
+    let rows = std::fs::read_to_string(&curve).unwrap().lines().count() as u64;
+    assert_eq!(rows, steps + 1, "curve rows and summary steps");
+    assert!(
+        (5..90).contains(&steps),
+        "{steps} steps: the run was not stopped early"
+    );
+    assert!(out.join("cracks.svg").exists() && out.join("curve.svg").exists());
+    let _ = std::fs::remove_dir_all(&out);
 }

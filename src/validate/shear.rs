@@ -150,7 +150,7 @@ pub fn run_indicators(run: &SeedRun) -> Result<CrackIndicators, String> {
         .reinforcement
         .iter()
         .map(|b| b.y_mm + b.diameter_mm / 2.0)
-        .fold(None, |m: Option<f64>, y| Some(m.map_or(y, |m| m.max(y))))
+        .reduce(f64::max)
         .map(|y| y + s.packing.filler_diameter_mm);
     crack_indicators(
         &contacts,
