@@ -82,8 +82,11 @@ impl System {
                 s
             })
             .collect();
+        // supernodal always: faer's automatic choice takes the simplicial factorization for the
+        // paper's beams (few flops per entry of L), which factors AE8 (11,151 equations) in
+        // 13.4 ms against 5.8 ms supernodal, with solves of the same cost (0.7 ms)
         let params = CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: SupernodalThreshold::AUTO,
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
         };
         let sym =

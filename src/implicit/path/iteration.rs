@@ -92,7 +92,6 @@ impl State<'_> {
                 1.0
             }
         };
-        let weights = vec![1.0; n + 1];
         let gtol_rel = match con.kind() {
             ControlKind::Dissipation => 1e-5,
             _ => 1e-10,
@@ -262,7 +261,7 @@ impl State<'_> {
             let next = if newton || tail {
                 x.iter().zip(&f).map(|(a, b)| a + b).collect()
             } else {
-                aa.next(&x, &f, &weights)
+                aa.next(&x, &f)
             };
             self.u.copy_from_slice(&next[..n]);
             self.lam = next[n] / scale_l;
