@@ -91,6 +91,31 @@ impl MohrCoulomb {
         frozen: bool,
     ) -> (Response, History) {
         let (dn, ds) = (rel[0], rel[1]);
+        if h.damage == 0.0 && d_min <= 0.0 {
+            let (kappa_n, kappa_s) = self.kappas(h, dn, ds, frozen);
+            if self.kn * kappa_n < ELASTIC_MARGIN * self.tension.s0
+                && self.ks * kappa_s < ELASTIC_MARGIN * self.shear.s0
+            {
+                return self.intact(h, rel, kappa_n, kappa_s);
+            }
+        }
+        self.general(h, rel, d_min, frozen)
+    }
+
+    /// The largest normal opening κ_n and effective shear displacement κ_s reached, with the
+    /// current `δ_n`, `δ_s` (steps 2–3; held at the converged values when `frozen`).
+    fn kappas(&self, h: &History, dn: f64, ds: f64, frozen: bool) -> (f64, f64) {
+        if frozen {
+            return (h.kappa_n, h.kappa_s);
+        }
+        let n_comp = self.kn * (-dn).max(0.0);
+        let e_s = (ds.abs() - self.mu * n_comp / self.ks).max(0.0);
+        (h.kappa_n.max(dn), h.kappa_s.max(e_s))
+    }
+
+    /// Steps 1–7 in general (any damage, either envelope).
+    fn general(&self, h: &History, rel: Rel, d_min: f64, frozen: bool) -> (Response, History) {
+        let (dn, ds) = (rel[0], rel[1]);
         let (kn, ks, mu) = (self.kn, self.ks, self.mu);
         // 1. compression carried
         let n_comp = kn * (-dn).max(0.0);
@@ -194,7 +219,39 @@ impl MohrCoulomb {
         };
         (response, with_state(new, rel, force))
     }
+
+    /// Steps 1–7 for an intact bond that stays clear of both envelopes (`D = 0` before and
+    /// after): linear elastic, no slip, nothing dissipated — the same numbers, bit for bit, as
+    /// the general path of [`MohrCoulomb::respond_full`] takes with `D = 0`, without its damage
+    /// and dissipation terms (most bonds of a beam are in this state at every iteration).
+    fn intact(&self, h: &History, rel: Rel, kappa_n: f64, kappa_s: f64) -> (Response, History) {
+        let (dn, ds) = (rel[0], rel[1]);
+        let (kn, ks) = (self.kn, self.ks);
+        let force = [kn * dn, ks * ds, 0.0];
+        let stored = 0.5 * kn * (dn * dn) + 0.5 * ks * ds * ds;
+        let new = History {
+            kappa_n,
+            kappa_s,
+            ..*h
+        };
+        let response = Response {
+            force,
+            secant: [kn, ks, 0.0],
+            stored,
+            status: Status {
+                damaging: false,
+                slipping: false,
+                open: dn > 0.0,
+            },
+        };
+        (response, with_state(new, rel, force))
+    }
 }
+
+/// A bond is taken as clear of its envelope below this fraction of its strength (a margin on
+/// the elastic limits `u_n = T0/k_n`, `u_s = C0/k_s`, so that the test by multiplication never
+/// disagrees with the law's own test by division at the limit).
+const ELASTIC_MARGIN: f64 = 0.999;
 
 #[cfg(test)]
 mod tests {
@@ -206,6 +263,44 @@ mod tests {
         MohrCoulomb::for_discs(
             2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
         )
+    }
+
+    /// The shortcut for intact bonds gives the general law's response and history, bit for
+    /// bit, over openings, closures and shears up to just below both elastic limits (with and
+    /// without frozen envelopes, from a virgin and from a loaded history); at and beyond the
+    /// limits the general law answers.
+    #[test]
+    fn intact_shortcut_equals_the_general_law() {
+        let law = table1_pair();
+        let (un, us) = (law.un(), law.us());
+        let loaded = law
+            .respond(&History::default(), [0.5 * un, -0.3 * us, 0.0])
+            .1;
+        let mut shortcuts = 0;
+        for h in [History::default(), loaded] {
+            for frozen in [false, true] {
+                for i in -20..=20 {
+                    for j in -20..=20 {
+                        let rel = [
+                            un * i as f64 / 20.0,
+                            us * j as f64 / 20.0 + 0.37 * us * (i as f64 / 20.0),
+                            0.0,
+                        ];
+                        let full = law.respond_full(&h, rel, 0.0, frozen);
+                        let general = law.general(&h, rel, 0.0, frozen);
+                        assert_eq!(full, general, "rel {rel:?}, frozen {frozen}");
+                        let (kn_, ks_) = law.kappas(&h, rel[0], rel[1], frozen);
+                        if law.kn * kn_ < ELASTIC_MARGIN * law.tension.s0
+                            && law.ks * ks_ < ELASTIC_MARGIN * law.shear.s0
+                        {
+                            shortcuts += 1;
+                            assert!(!full.0.status.damaging);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(shortcuts > 1000, "the shortcut was taken {shortcuts} times");
     }
 
     /// Work of a monotonic path, trapezoidal, in `n` steps, of component `c`, with the other
