@@ -53,6 +53,9 @@ fn run_writes_every_output_file() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["completed"], true);
     assert!(summary["peak_load_kn"].as_f64().unwrap() > 0.0);
+    // the build that wrote the run: a commit id in a checkout ("unknown" outside one)
+    let build = summary["rcdem_build"].as_str().unwrap_or("");
+    assert!(!build.is_empty(), "summary.json names its build");
     let curve = std::fs::read_to_string(out.join("curve.csv")).unwrap();
     let header = curve.lines().next().unwrap();
     for col in [

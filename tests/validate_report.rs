@@ -84,6 +84,7 @@ fn synthetic() -> ValidationReport {
             steps: 2000,
             peak_kn: Some(98.56),
             wall_s: Some(27.8),
+            build: "3aefc1f2e0-dirty".into(),
             reused: false,
             jumps: 2,
             damped_j: 0.25,
@@ -132,6 +133,10 @@ fn the_report_marks_a_number_inside_its_target_pass_and_one_outside_miss() {
     );
     assert!(md.contains("QUICK"), "quick runs are labelled");
     assert!(md.contains("source tree `abc1234-dirty`"), "{md}");
+    assert!(
+        md.contains("| 28 | `3aefc1f2e0-dirty` | `rcdem run"),
+        "each run names the build that wrote it: {md}"
+    );
     assert!(md.contains("](runs/table1_tension/curves.svg)"), "{md}");
     assert!(
         md.contains("final cracks, seed 1](runs/table1_tension/seed1/cracks.svg)"),

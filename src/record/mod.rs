@@ -96,6 +96,8 @@ pub struct Summary {
     pub stop_reason: String,
     pub wall_s: f64,
     pub rcdem_version: String,
+    /// The source the binary was built from: `git describe --always --dirty` at build time.
+    pub rcdem_build: String,
     /// Seconds spent per phase: assembly, factorization, solves, law updates (implicit).
     pub time_assembly_s: f64,
     pub time_factorization_s: f64,
@@ -146,6 +148,7 @@ impl Summary {
         self.jumps = records.iter().filter(|r| r.control == "jump").count();
         self.damped_j = records.last().map(|r| r.damped_j).unwrap_or(0.0);
         self.rcdem_version = env!("CARGO_PKG_VERSION").to_string();
+        self.rcdem_build = env!("RCDEM_BUILD").to_string();
     }
 
     /// Write as pretty JSON.

@@ -177,6 +177,8 @@ pub struct RunRow {
     pub steps: usize,
     pub peak_kn: Option<f64>,
     pub wall_s: Option<f64>,
+    /// The build that wrote the run (`summary.json` `rcdem_build`; empty if not recorded).
+    pub build: String,
     /// Read back from an earlier validation (`reuse`), not run by this one.
     pub reused: bool,
     /// Steps crossed by a dynamic jump, and the energy their damping took (J).
@@ -196,6 +198,11 @@ impl RunRow {
             steps: r.records.len(),
             peak_kn: r.peak_kn(),
             wall_s: r.summary.as_ref().map(|s| s.wall_s),
+            build: r
+                .summary
+                .as_ref()
+                .map(|s| s.rcdem_build.clone())
+                .unwrap_or_default(),
             reused: r.reused,
             jumps: metrics::jumps(&r.records).0,
             damped_j: metrics::jumps(&r.records).1,

@@ -24,6 +24,9 @@ pub struct RunSummary {
     pub completed: bool,
     pub stop_reason: String,
     pub wall_s: f64,
+    /// The build that wrote it (absent in runs written before it was recorded).
+    #[serde(default)]
+    pub rcdem_build: String,
 }
 
 /// A problem reading a run file back.

@@ -264,12 +264,12 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
         s.push('\n');
     }
     s.push_str(
-        "## Runs\n\n| case | seed | completed | status | steps | jumps (damping J) | peak (kN) | wall (s) | command |\n",
+        "## Runs\n\n| case | seed | completed | status | steps | jumps (damping J) | peak (kN) | wall (s) | build | command |\n",
     );
-    s.push_str("|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
     for x in &r.runs {
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | `{}` |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | `{}` |\n",
             x.case_id,
             x.seed,
             x.completed,
@@ -286,6 +286,11 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
             x.wall_s
                 .map(|w| format!("{w:.0}"))
                 .unwrap_or_else(|| "—".into()),
+            if x.build.is_empty() {
+                "—".to_string()
+            } else {
+                format!("`{}`", x.build)
+            },
             cell(&x.command)
         ));
     }
