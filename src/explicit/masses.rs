@@ -26,6 +26,7 @@
 //! at once, and a body whose contacts all broke must not become massless).
 
 use crate::interaction::{Interaction, Kind, Kinematics};
+use crate::law::Law;
 use crate::model::{Model, FIXED};
 
 /// How the masses are scaled.
@@ -82,9 +83,20 @@ pub fn contribution(kind: Kind, kin: &Kinematics, k: &[f64; 3]) -> [[f64; 2]; 2]
 }
 
 /// Stiffnesses entering the masses of one interaction: its current secant, at least `floor`
-/// times the elastic value per component.
+/// times the elastic value per component; the elastic stiffness itself for an elasto-plastic
+/// law (bar joint, bond interface).
+///
+/// Decision: plastic flow does not soften a joint or a bond — it unloads with its full elastic
+/// stiffness at the next reversal, which in a relaxation comes within a few cycles. Masses from
+/// the small plateau secant of the iteration matrix (1e-3 k_a, raised to the floor 0.1 k_a) made
+/// the bar bodies ten times too light for that stiffness: the relaxations of the K = 5 beams,
+/// whose stiff bonds reach their plateau early, kept chattering at an unbalanced-force ratio of
+/// 0.2–0.3 for 100,000 cycles (AE8 and AE10 with K = 5, seed 2: the dynamic jump failed).
 pub fn mass_stiffness(i: &Interaction, floor: f64) -> [f64; 3] {
     let e = i.law.elastic_stiffness();
+    if matches!(i.law, Law::ElastoPlastic(_)) {
+        return e;
+    }
     let s = i.response.secant;
     [0, 1, 2].map(|c| s[c].max(floor * e[c]))
 }
@@ -178,6 +190,41 @@ mod tests {
             2.0 * (k[2] + k[0] * i.d_b * i.d_b),
             max_relative = 1e-14
         );
+    }
+
+    /// A bond or joint on its yield plateau (iteration-matrix secant 1e-3 k_a) enters the masses
+    /// with its elastic stiffness, the stiffness it unloads with; a damaged bond with its
+    /// secant (above the floor).
+    #[test]
+    fn plastic_flow_keeps_the_elastic_mass() {
+        use crate::law::{ElastoPlastic, MohrCoulomb};
+        let axis = [1.0, 0.0];
+        let j = Joint::new(axis, 2.5, axis, 2.5);
+        let k = j.stiffness(200_000.0, 100.0, 800.0);
+        let law = Law::ElastoPlastic(ElastoPlastic { k, f_max: 1000.0 });
+        let mut joint = Interaction::new(Kind::BarBar, 0, 1, j.kinematics(), law);
+        // pulled well past yield: on the plateau
+        let d = [0.0, 0.0, 0.0, 10.0 * 1000.0 / k[0], 0.0, 0.0];
+        joint.evaluate(&d, false);
+        assert!(joint.response.secant[0] < 1e-2 * k[0], "on the plateau");
+        assert_eq!(mass_stiffness(&joint, 0.1), k);
+
+        let pair = DiscPair::new([0.0, 0.0], 2.0, [4.0, 0.0], 2.0);
+        let mc = MohrCoulomb::for_discs(
+            2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
+        );
+        let mut bond = Interaction::new(
+            Kind::ParticleParticle,
+            0,
+            1,
+            pair.kinematics(),
+            Law::MohrCoulomb(mc),
+        );
+        let open = 2.0 * mc.un();
+        bond.evaluate(&[0.0, 0.0, 0.0, open, 0.0, 0.0], false);
+        let s = bond.response.secant;
+        assert!(s[0] < mc.kn && s[0] > 0.1 * mc.kn, "damaged: secant {s:?}");
+        assert_eq!(mass_stiffness(&bond, 0.1)[0], s[0]);
     }
 
     /// A plate tie on the line of centres is a particle contact: Eqs. 4–5 again.
