@@ -139,7 +139,7 @@ fn split_rate_with(model: &mut Model, u: &[f64], threads: usize, cycles: usize) 
                             d[k] = if ea[k] == FIXED { pa[k] } else { u[ea[k]] };
                             d[k + 3] = if eb[k] == FIXED { pb[k] } else { u[eb[k]] };
                         }
-                        i.evaluate(&d, false);
+                        i.evaluate(&d, false, false);
                         let f = i.forces();
                         for k in 0..3 {
                             if ea[k] != FIXED {

@@ -190,6 +190,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         all_iterations: outcome.timings.all_iterations,
         lock_retries: outcome.timings.lock_retries,
         lock_rescues: outcome.timings.lock_rescues,
+        held_bonds: outcome.timings.held_bonds,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

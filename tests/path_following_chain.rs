@@ -161,7 +161,10 @@ fn reinforced_weak_link_cracks_snaps_back_rehardens_and_yields() {
         let pc = p - (kb * d).min(fy);
         let expected_d = if r.damaged_contacts == 0 {
             n as f64 * pc / K
-        } else if pc > 1e-6 * T0 {
+        } else if pc > 1e-5 * T0 {
+            // (a chain force below 1e-5 T0 is zero within the solver tolerance: the residual
+            // ‖r‖ ≤ 1e-6 F_ref over the 2n equations, F_ref ≈ T0, leaves it that uncertain, and a
+            // broken crack carries no force at any opening)
             (n as f64 - 1.0) * pc / K + s0 / K + softening_opening(s0, G, pc)
         } else {
             d

@@ -205,7 +205,7 @@ mod tests {
         let mut joint = Interaction::new(Kind::BarBar, 0, 1, j.kinematics(), law);
         // pulled well past yield: on the plateau
         let d = [0.0, 0.0, 0.0, 10.0 * 1000.0 / k[0], 0.0, 0.0];
-        joint.evaluate(&d, false);
+        joint.evaluate(&d, false, false);
         assert!(joint.response.secant[0] < 1e-2 * k[0], "on the plateau");
         assert_eq!(mass_stiffness(&joint, 0.1), k);
 
@@ -221,7 +221,7 @@ mod tests {
             Law::MohrCoulomb(mc),
         );
         let open = 2.0 * mc.un();
-        bond.evaluate(&[0.0, 0.0, 0.0, open, 0.0, 0.0], false);
+        bond.evaluate(&[0.0, 0.0, 0.0, open, 0.0, 0.0], false, false);
         let s = bond.response.secant;
         assert!(s[0] < mc.kn && s[0] > 0.1 * mc.kn, "damaged: secant {s:?}");
         assert_eq!(mass_stiffness(&bond, 0.1)[0], s[0]);

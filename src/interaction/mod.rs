@@ -99,7 +99,20 @@ pub struct Interaction {
     pub committed_stored: f64,
     /// Damage held at its converged value in this step (branch selection); reset on commit.
     pub frozen: bool,
+    /// Whether the last evaluation of the current attempt was damaging.
+    pub was_damaging: bool,
+    /// Changes between damaging and not damaging over the evaluations of the current attempt.
+    pub flips: u8,
+    /// Damage of the last evaluation of the attempt in which the interaction was damaging.
+    pub last_damaging: f64,
+    /// Damage floor of a bond that flickered between loading and unloading in this attempt
+    /// (its damage of the last loading evaluation; 0 = none). See [`Interaction::evaluate`].
+    pub held: f64,
 }
+
+/// Changes of the damaging status within one attempt after which a bond's damage is held
+/// (loading, unloading, loading, unloading: the bond sits at the kink of its envelope).
+pub const FLICKER_FLIPS: u8 = 3;
 
 impl Interaction {
     /// A new interaction with virgin history.
@@ -117,23 +130,63 @@ impl Interaction {
             response,
             committed_stored: 0.0,
             frozen: false,
+            was_damaging: false,
+            flips: 0,
+            last_damaging: 0.0,
+            held: 0.0,
         }
     }
 
     /// Evaluate the law at the DOFs `d` from the converged history, with damage locked at its
     /// running maximum over the step (when `lock` is set). Stores the trial state.
-    pub fn evaluate(&mut self, d: &[f64; 6], lock: bool) -> &Response {
+    ///
+    /// With `hold_flicker` (the implicit iteration) a bond that has changed between damaging and
+    /// not damaging [`FLICKER_FLIPS`] times in the attempt keeps, from then on and until the
+    /// attempt is committed or rolled back, at least the damage of its last damaging evaluation. Such a bond sits at the kink of its envelope, where the
+    /// secant iteration alternates between the loading and the unloading branch and stagnates
+    /// with a residual floor (AE8: 1e-4–1e-3 F_ref with 3 of 14 damaging bonds alternating); the
+    /// held damage is an admissible irreversible state near the kink, a milder form of the
+    /// step's damage lock (SPEC §5) that leaves every other bond free.
+    pub fn evaluate(&mut self, d: &[f64; 6], lock: bool, hold_flicker: bool) -> &Response {
         let rel = self.kin.relative(d);
-        let d_min = if lock { self.damage_lock } else { 0.0 };
+        // a held damage stays in force until the attempt is committed or rolled back, so that
+        // every later evaluation of the accepted state (branch selection, checks) sees it
+        let d_min = if lock {
+            self.damage_lock.max(self.held)
+        } else {
+            self.held
+        };
         let (r, t) = self
             .law
             .respond_with(&self.committed, rel, d_min, self.frozen);
         if lock {
             self.damage_lock = self.damage_lock.max(t.damage);
         }
+        if hold_flicker {
+            let damaging = r.status.damaging;
+            if damaging {
+                self.last_damaging = t.damage;
+            }
+            if damaging != self.was_damaging {
+                self.was_damaging = damaging;
+                self.flips = self.flips.saturating_add(1);
+                if self.flips >= FLICKER_FLIPS && self.held == 0.0 {
+                    self.held = self.last_damaging;
+                }
+            }
+        }
         self.trial = t;
         self.response = r;
         &self.response
+    }
+
+    /// Forget the flicker record of the last attempt (a new attempt starts at the converged
+    /// state, where no bond is damaging).
+    pub fn reset_flicker(&mut self) {
+        self.was_damaging = false;
+        self.flips = 0;
+        self.last_damaging = 0.0;
+        self.held = 0.0;
     }
 
     /// Accept the trial state as converged.
@@ -142,6 +195,7 @@ impl Interaction {
         self.committed_stored = self.response.stored;
         self.frozen = false;
         self.damage_lock = self.committed.damage;
+        self.reset_flicker();
     }
 
     /// Discard the trial state (failed step).
@@ -149,6 +203,7 @@ impl Interaction {
         self.trial = self.committed;
         self.frozen = false;
         self.damage_lock = self.committed.damage;
+        self.reset_flicker();
     }
 
     /// Energy dissipated by this interaction between its committed state and the trial
@@ -262,5 +317,63 @@ pub(crate) mod testing {
                 );
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod flicker_tests {
+    use super::*;
+    use crate::interaction::particle_particle::DiscPair;
+    use crate::law::MohrCoulomb;
+
+    /// A bond committed on its softening envelope at κ₀, evaluated alternately just beyond κ₀
+    /// (loading, damaging) and just below it (unloading): after `FLICKER_FLIPS` changes its
+    /// damage is held at that of the last loading evaluation, so that the unloading evaluation
+    /// keeps it (and counts as damaging); without the hold, or after a rollback, it unloads
+    /// with its committed damage.
+    #[test]
+    fn a_flickering_bond_keeps_its_last_loading_damage() {
+        let pair = DiscPair::new([0.0, 0.0], 2.0, [4.0, 0.0], 2.0);
+        let mc = MohrCoulomb::for_discs(
+            2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
+        );
+        let mut bond = Interaction::new(
+            Kind::ParticleParticle,
+            0,
+            1,
+            pair.kinematics(),
+            Law::MohrCoulomb(mc),
+        );
+        let at = |dn: f64| [0.0, 0.0, 0.0, dn, 0.0, 0.0];
+        let k0 = 2.0 * mc.un();
+        bond.evaluate(&at(k0), false, false);
+        bond.commit();
+        let d0 = bond.committed.damage;
+        assert!(d0 > 0.0);
+        let (up, down) = (1.01 * k0, 0.99 * k0);
+        // without the hold: the unloading evaluation returns to the committed damage
+        for _ in 0..4 {
+            bond.evaluate(&at(up), false, false);
+            bond.evaluate(&at(down), false, false);
+        }
+        assert_eq!(bond.trial.damage, d0);
+        assert_eq!(bond.held, 0.0);
+        // with it: loading (1 change), unloading (2), loading (3 → held)
+        bond.evaluate(&at(up), false, true);
+        let d_up = bond.trial.damage;
+        assert!(d_up > d0);
+        bond.evaluate(&at(down), false, true);
+        assert_eq!(bond.trial.damage, d0, "two changes: not held yet");
+        bond.evaluate(&at(up), false, true);
+        assert_eq!(bond.held, d_up);
+        let r = bond.evaluate(&at(down), false, true).status;
+        assert_eq!(bond.trial.damage, d_up, "held at the last loading damage");
+        assert!(r.damaging, "the held bond stays in the active set");
+        // the hold lasts until the attempt ends
+        bond.evaluate(&at(down), false, false);
+        assert_eq!(bond.trial.damage, d_up);
+        bond.rollback();
+        bond.evaluate(&at(down), false, true);
+        assert_eq!(bond.trial.damage, d0, "a rollback ends the hold");
     }
 }

@@ -69,6 +69,7 @@ impl Model {
         Ok(Model {
             dead_load,
             threads: 1,
+            hold_flicker: false,
             prescribed,
             bodies,
             dofs,

@@ -31,8 +31,10 @@ impl Model {
             dofs,
             prescribed,
             threads,
+            hold_flicker,
             ..
         } = self;
+        let hold_flicker = *hold_flicker;
         let update = |i: &mut crate::interaction::Interaction| {
             let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
             let (pa, pb) = (prescribed[i.a], prescribed[i.b]);
@@ -41,7 +43,7 @@ impl Model {
                 d[k] = if ea[k] == FIXED { pa[k] } else { u[ea[k]] };
                 d[k + 3] = if eb[k] == FIXED { pb[k] } else { u[eb[k]] };
             }
-            i.evaluate(&d, lock);
+            i.evaluate(&d, lock, hold_flicker);
         };
         let mut ev = Evaluation::default();
         f_int.fill(0.0);
@@ -91,6 +93,21 @@ impl Model {
             }
         }
         ev
+    }
+
+    /// Forget every interaction's flicker record (the start of an attempt).
+    pub fn reset_flicker(&mut self) {
+        self.interactions.iter_mut().for_each(|i| i.reset_flicker());
+    }
+
+    /// End every flicker hold of the current attempt (the flicker counts stay).
+    pub fn release_holds(&mut self) {
+        self.interactions.iter_mut().for_each(|i| i.held = 0.0);
+    }
+
+    /// Interactions whose damage is held after flickering in the current attempt.
+    pub fn held(&self) -> usize {
+        self.interactions.iter().filter(|i| i.held > 0.0).count()
     }
 
     /// Commit every interaction's trial state.

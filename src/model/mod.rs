@@ -98,6 +98,9 @@ pub struct Model {
     /// Threads for the law updates of [`Model::evaluate`] (1 = serial; the result is the same
     /// bit for bit at any count).
     pub threads: usize,
+    /// Hold the damage of bonds that flicker between loading and unloading within an attempt
+    /// (set by the implicit iteration; see [`crate::interaction::Interaction::evaluate`]).
+    pub hold_flicker: bool,
 }
 
 impl Model {

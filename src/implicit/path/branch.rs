@@ -68,6 +68,7 @@ impl State<'_> {
             return None;
         }
         let (u_sol, lam_sol) = (self.u.clone(), self.lam);
+        let holds: Vec<f64> = self.model.interactions.iter().map(|i| i.held).collect();
         self.model.rollback();
         for &k in &far {
             self.model.interactions[k].frozen = true;
@@ -87,7 +88,11 @@ impl State<'_> {
             self.localize_misses = 0;
         }
         if accepted.is_none() {
+            // back to the solution found first, with the damages its attempt held
             self.model.rollback();
+            for (i, h) in self.model.interactions.iter_mut().zip(&holds) {
+                i.held = *h;
+            }
             self.u.copy_from_slice(&u_sol);
             self.lam = lam_sol;
             self.evaluate_current(false);

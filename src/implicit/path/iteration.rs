@@ -45,15 +45,38 @@ impl State<'_> {
         lam0: f64,
         lock: bool,
     ) -> Result<Converged, StepFailure> {
-        let secant = self.iterate(step, con, dtau, u0, lam0, lock, false);
+        let secant = self.iterate_holding(step, con, dtau, u0, lam0, lock, false);
         if self.tangent.is_none() || lock || !matches!(secant, Err(StepFailure::NoConvergence(_))) {
             return secant;
         }
         self.timings.newton_rescues += 1;
-        match self.iterate(step, con, dtau, u0, lam0, false, true) {
+        match self.iterate_holding(step, con, dtau, u0, lam0, false, true) {
             Err(StepFailure::NoConvergence(_)) => secant,
             newton => newton,
         }
+    }
+
+    /// [`State::iterate`] with the flicker hold of the bonds switched on (when the settings ask
+    /// for it) for the attempt's evaluations, and off again after it.
+    #[allow(clippy::too_many_arguments)]
+    fn iterate_holding(
+        &mut self,
+        step: usize,
+        con: &Constraint,
+        dtau: f64,
+        u0: &[f64],
+        lam0: f64,
+        lock: bool,
+        newton: bool,
+    ) -> Result<Converged, StepFailure> {
+        self.model.hold_flicker = self.s.hold_flicker;
+        let r = self.iterate(step, con, dtau, u0, lam0, lock, newton);
+        self.model.hold_flicker = false;
+        if r.is_ok() {
+            let held = self.model.held();
+            self.timings.held_bonds += held;
+        }
+        r
     }
 
     /// The iteration of [`State::try_step`]: Newton on the tangent (`newton`), or the secant
@@ -77,6 +100,8 @@ impl State<'_> {
         }
         self.u.copy_from_slice(u0);
         self.lam = lam0;
+        // a new attempt: no bond has flickered yet, none is held
+        self.model.reset_flicker();
         let mut aa = Anderson::new(self.s.anderson);
         // Newton fails fast: a contact switching between loading and unloading makes it cycle
         // on the piecewise-linear laws, where the secant iteration still converges
@@ -105,6 +130,8 @@ impl State<'_> {
         let mut best_u = vec![0.0; n];
         let mut best_lam = lam0;
         let mut refactored = false;
+        // the flicker holds were released at a converged state (see below)
+        let mut released = false;
         let mut x = vec![0.0; n + 1];
         let mut f = vec![0.0; n + 1];
         for it in 0..=self.s.max_iterations {
@@ -180,6 +207,20 @@ impl State<'_> {
             // the active set must be unchanged, unless a contact sitting exactly on its envelope
             // flickers between loading and unloading while the residual stays converged
             if balanced && (active == last_active || balanced_count >= 3) {
+                if !released && self.model.held() > 0 {
+                    // converged with held damages: release them and go on with the laws as
+                    // they are, from this state next to the kinks, so that the accepted state is
+                    // an equilibrium of the unheld laws (the hold only guides the iteration)
+                    released = true;
+                    self.model.release_holds();
+                    self.model.hold_flicker = false;
+                    aa.reset();
+                    best_res = f64::INFINITY;
+                    best_it = it;
+                    balanced_count = 0;
+                    last_active = (usize::MAX, usize::MAX);
+                    continue;
+                }
                 return Ok(Converged {
                     iterations: it,
                     residual: res,

@@ -59,6 +59,9 @@ pub struct Settings {
     /// Newton with the consistent tangent of the loading contacts as a Woodbury correction of
     /// the secant factor (`tangent`); off = secant modified Newton.
     pub consistent_tangent: bool,
+    /// Hold the damage of a bond that flickers between loading and unloading within an attempt
+    /// ([`crate::interaction::Interaction::evaluate`]).
+    pub hold_flicker: bool,
     /// Parallelism of the factorization.
     pub par: Par,
 }
@@ -87,6 +90,7 @@ impl Default for Settings {
             fallback_steps: 5,
             snap_through: true,
             consistent_tangent: false,
+            hold_flicker: true,
             par: Par::Seq,
         }
     }
@@ -170,6 +174,8 @@ pub struct Timings {
     /// Attempts retried with the damage lock, and those the lock made converge.
     pub lock_retries: usize,
     pub lock_rescues: usize,
+    /// Bonds whose damage was held after flickering, summed over the accepted attempts.
+    pub held_bonds: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
