@@ -28,9 +28,14 @@ const LOOSE_PROGRESS: f64 = 0.5;
 /// 1e-5 F_ref on the paper's beams; every loose step is counted in the records).
 const LOOSE_FACTOR: f64 = 100.0;
 
-/// A step is abandoned when its residual has not improved for this many iterations (measured on
-/// AE8 to 0.4 mm: 20 instead of 40 with the same path quality, fewer iterations lost).
-const STAGNATION_ITERATIONS: usize = 20;
+/// A step is abandoned when its residual has not improved for this many iterations. Measured over
+/// AE8 seeds 1 and 2 and AE0 to the end of their paths (rejected attempts are about 70 % of all
+/// iterations): 20 → 102,800 iterations in all, 44 dynamic jumps; 16 → 80,900, 51; 12 → 73,600,
+/// 54 (seed 2 alone −45 %). The jumps cost about a second each, the iterations saved a minute.
+/// 16, not 12: with 12 the small notched beam at half the step size followed another branch
+/// (`tests/path_following_notched_beam.rs`, loads 14 % of the peak apart at one CMOD).
+/// (Earlier, AE8 to 0.4 mm: 20 instead of 40 with the same path quality.)
+const STAGNATION_ITERATIONS: usize = 16;
 
 impl State<'_> {
     /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`: the
