@@ -10,6 +10,10 @@ use crate::implicit::constraint::{Constraint, ControlKind};
 /// cycles on AE8, most of them in the slow tail of the damped relaxation).
 const JUMP_TOLERANCE: f64 = 1e-3;
 
+/// A relaxation that stalls below this multiple of [`JUMP_TOLERANCE`] is completed statically
+/// (and the jump fails if that does not converge) instead of failing at once.
+const NEAR_MISS: f64 = 10.0;
+
 impl State<'_> {
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
     /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
@@ -69,7 +73,11 @@ impl State<'_> {
                 ..more
             };
         }
-        if !r.converged || r.diverged {
+        // a relaxation that stalled within NEAR_MISS of its tolerance is handed to the static
+        // completion, which must then converge (AE10 with K = 5, seed 2, at 36.7 kN: the
+        // relaxation ended at 1.66e-3 after 100,213 cycles and the run failed there)
+        let near = !r.converged && !r.diverged && r.ratio <= NEAR_MISS * JUMP_TOLERANCE;
+        if (!r.converged && !near) || r.diverged {
             return Err(format!(
                 "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
                 r.ratio, r.cycles
@@ -86,6 +94,16 @@ impl State<'_> {
                 self.factored_at = None;
                 Ok((r.cycles + c.iterations, c.residual))
             }
+            Err(e) if near => Err(format!(
+                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles and the \
+                 static completion at the plate position it reached did not converge ({})",
+                r.ratio,
+                r.cycles,
+                match e {
+                    super::StepFailure::NoConvergence(m) | super::StepFailure::Limits(m) => m,
+                    super::StepFailure::Fatal(f) => f.to_string(),
+                }
+            )),
             Err(_) => {
                 // the relaxed state stands (the next step removes its residual)
                 self.u.copy_from_slice(&u_j);
