@@ -197,7 +197,7 @@ mod tests {
     /// secant (above the floor).
     #[test]
     fn plastic_flow_keeps_the_elastic_mass() {
-        use crate::law::{ElastoPlastic, MohrCoulomb};
+        use crate::law::ElastoPlastic;
         let axis = [1.0, 0.0];
         let j = Joint::new(axis, 2.5, axis, 2.5);
         let k = j.stiffness(200_000.0, 100.0, 800.0);
@@ -209,17 +209,7 @@ mod tests {
         assert!(joint.response.secant[0] < 1e-2 * k[0], "on the plateau");
         assert_eq!(mass_stiffness(&joint, 0.1), k);
 
-        let pair = DiscPair::new([0.0, 0.0], 2.0, [4.0, 0.0], 2.0);
-        let mc = MohrCoulomb::for_discs(
-            2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
-        );
-        let mut bond = Interaction::new(
-            Kind::ParticleParticle,
-            0,
-            1,
-            pair.kinematics(),
-            Law::MohrCoulomb(mc),
-        );
+        let (mut bond, mc) = crate::interaction::testing::table1_bond();
         let open = 2.0 * mc.un();
         bond.evaluate(&[0.0, 0.0, 0.0, open, 0.0, 0.0], false, false);
         let s = bond.response.secant;

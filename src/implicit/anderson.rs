@@ -85,17 +85,19 @@ impl Anderson {
         self.df.push_back(df);
     }
 
-    /// Next iterate from the current `x` and its correction `f`:
+    /// Next iterate from the current `x` and its correction `f`, into `out`:
     /// `x_{k+1} = x_k + f_k − Σ_j γ_j (Δx_j + Δf_j)` with `γ = argmin ‖f_k − ΔF γ‖`.
-    pub fn next(&mut self, x: &[f64], f: &[f64]) -> Vec<f64> {
-        let mut out: Vec<f64> = x.iter().zip(f).map(|(a, b)| a + b).collect();
+    pub fn next(&mut self, x: &[f64], f: &[f64], out: &mut [f64]) {
+        for ((o, a), b) in out.iter_mut().zip(x).zip(f) {
+            *o = a + b;
+        }
         if self.m == 0 {
-            return out;
+            return;
         }
         self.remember(x, f);
         let k = self.df.len();
         if k == 0 {
-            return out;
+            return;
         }
         let mut a = DMatrix::from_fn(k, k, |i, j| self.gram[i][j]);
         let trace = a.trace().max(f64::MIN_POSITIVE);
@@ -107,7 +109,7 @@ impl Anderson {
             Some(c) => c.solve(&b),
             None => {
                 self.reset();
-                return out;
+                return;
             }
         };
         for j in 0..k {
@@ -119,7 +121,6 @@ impl Anderson {
                 *o -= g * (dx + df);
             }
         }
-        out
     }
 }
 
@@ -143,7 +144,9 @@ mod tests {
                 iters = it;
                 break;
             }
-            x = aa.next(&x, &f);
+            let mut next = vec![0.0; 4];
+            aa.next(&x, &f, &mut next);
+            x = next;
         }
         assert!(iters > 0 && iters <= 8, "took {iters}");
         for i in 0..4 {
@@ -195,7 +198,8 @@ mod tests {
                     }
                 }
             }
-            let got = aa.next(&x, &f);
+            let mut got = vec![0.0; n];
+            aa.next(&x, &f, &mut got);
             for i in 0..n {
                 assert!(
                     (got[i] - expect[i]).abs() <= 1e-10 * (1.0 + expect[i].abs()),

@@ -278,8 +278,24 @@ impl Interaction {
 
 #[cfg(test)]
 pub(crate) mod testing {
-    //! Shared checks for every kinematics: symmetry and rigid-body modes.
+    //! Shared checks for every kinematics: symmetry and rigid-body modes; a test bond.
     use super::*;
+
+    /// A Table 1 bond between two 4 mm fillers touching along x (t = 150 mm), and its law.
+    pub fn table1_bond() -> (Interaction, crate::law::MohrCoulomb) {
+        let pair = particle_particle::DiscPair::new([0.0, 0.0], 2.0, [4.0, 0.0], 2.0);
+        let mc = crate::law::MohrCoulomb::for_discs(
+            2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
+        );
+        let bond = Interaction::new(
+            Kind::ParticleParticle,
+            0,
+            1,
+            pair.kinematics(),
+            Law::MohrCoulomb(mc),
+        );
+        (bond, mc)
+    }
 
     /// Rigid motions of the pair with centres `xa`, `xb`: x, y translation, rotation about `p`.
     pub fn rigid_modes(xa: [f64; 2], xb: [f64; 2], p: [f64; 2]) -> [[f64; 6]; 3] {
@@ -322,9 +338,6 @@ pub(crate) mod testing {
 
 #[cfg(test)]
 mod flicker_tests {
-    use super::*;
-    use crate::interaction::particle_particle::DiscPair;
-    use crate::law::MohrCoulomb;
 
     /// A bond committed on its softening envelope at κ₀, evaluated alternately just beyond κ₀
     /// (loading, damaging) and just below it (unloading): after `FLICKER_FLIPS` changes its
@@ -333,17 +346,7 @@ mod flicker_tests {
     /// with its committed damage.
     #[test]
     fn a_flickering_bond_keeps_its_last_loading_damage() {
-        let pair = DiscPair::new([0.0, 0.0], 2.0, [4.0, 0.0], 2.0);
-        let mc = MohrCoulomb::for_discs(
-            2.0, 2.0, 4.0, 150.0, 26_800.0, 0.25, 5.5, 70.0, 0.2, 0.016, 0.75,
-        );
-        let mut bond = Interaction::new(
-            Kind::ParticleParticle,
-            0,
-            1,
-            pair.kinematics(),
-            Law::MohrCoulomb(mc),
-        );
+        let (mut bond, mc) = super::testing::table1_bond();
         let at = |dn: f64| [0.0, 0.0, 0.0, dn, 0.0, 0.0];
         let k0 = 2.0 * mc.un();
         bond.evaluate(&at(k0), false, false);

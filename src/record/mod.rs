@@ -113,8 +113,8 @@ pub struct Summary {
     /// lock made converge to an equilibrium of the unlocked laws (implicit).
     pub lock_retries: usize,
     pub lock_rescues: usize,
-    /// Bonds whose damage was held after flickering between loading and unloading, summed over
-    /// the accepted attempts (implicit).
+    /// Bonds whose damage was held after flickering between loading and unloading: released at
+    /// convergence or kept by a loose step, summed over the attempts (implicit).
     pub held_bonds: usize,
 }
 

@@ -50,38 +50,23 @@ impl State<'_> {
         lam0: f64,
         lock: bool,
     ) -> Result<Converged, StepFailure> {
-        let secant = self.iterate_holding(step, con, dtau, u0, lam0, lock, false);
-        if self.tangent.is_none() || lock || !matches!(secant, Err(StepFailure::NoConvergence(_))) {
-            return secant;
-        }
-        self.timings.newton_rescues += 1;
-        match self.iterate_holding(step, con, dtau, u0, lam0, false, true) {
-            Err(StepFailure::NoConvergence(_)) => secant,
-            newton => newton,
-        }
-    }
-
-    /// [`State::iterate`] with the flicker hold of the bonds switched on (when the settings ask
-    /// for it) for the attempt's evaluations, and off again after it.
-    #[allow(clippy::too_many_arguments)]
-    fn iterate_holding(
-        &mut self,
-        step: usize,
-        con: &Constraint,
-        dtau: f64,
-        u0: &[f64],
-        lam0: f64,
-        lock: bool,
-        newton: bool,
-    ) -> Result<Converged, StepFailure> {
+        // the flicker hold of the bonds is on for the attempt's own evaluations only
         self.model.hold_flicker = self.s.hold_flicker;
-        let r = self.iterate(step, con, dtau, u0, lam0, lock, newton);
+        let secant = self.iterate(step, con, dtau, u0, lam0, lock, false);
+        let result = if self.tangent.is_none()
+            || lock
+            || !matches!(secant, Err(StepFailure::NoConvergence(_)))
+        {
+            secant
+        } else {
+            self.timings.newton_rescues += 1;
+            match self.iterate(step, con, dtau, u0, lam0, false, true) {
+                Err(StepFailure::NoConvergence(_)) => secant,
+                newton => newton,
+            }
+        };
         self.model.hold_flicker = false;
-        if r.is_ok() {
-            let held = self.model.held();
-            self.timings.held_bonds += held;
-        }
-        r
+        result
     }
 
     /// The iteration of [`State::try_step`]: Newton on the tangent (`newton`), or the secant
@@ -139,6 +124,7 @@ impl State<'_> {
         let mut released = false;
         let mut x = vec![0.0; n + 1];
         let mut f = vec![0.0; n + 1];
+        let mut next = vec![0.0; n + 1];
         for it in 0..=self.s.max_iterations {
             if it > 0 {
                 self.timings.all_iterations += 1;
@@ -217,6 +203,7 @@ impl State<'_> {
                     // they are, from this state next to the kinks, so that the accepted state is
                     // an equilibrium of the unheld laws (the hold only guides the iteration)
                     released = true;
+                    self.timings.held_bonds += self.model.held();
                     self.model.release_holds();
                     self.model.hold_flicker = false;
                     aa.reset();
@@ -304,11 +291,13 @@ impl State<'_> {
             }
             x[n] = self.lam * scale_l;
             f[n] = dl * scale_l;
-            let next = if newton || tail {
-                x.iter().zip(&f).map(|(a, b)| a + b).collect()
+            if newton || tail {
+                for ((o, a), b) in next.iter_mut().zip(&x).zip(&f) {
+                    *o = a + b;
+                }
             } else {
-                aa.next(&x, &f)
-            };
+                aa.next(&x, &f, &mut next);
+            }
             self.u.copy_from_slice(&next[..n]);
             self.lam = next[n] / scale_l;
         }
@@ -319,6 +308,9 @@ impl State<'_> {
         // of this control fails (seen on AE8 under CMOD control after cracks spread)
         let improved = start_res <= self.s.tolerance || best_res < LOOSE_PROGRESS * start_res;
         if best_res <= LOOSE_FACTOR * self.s.tolerance && improved {
+            // (a loose step keeps the damages its attempt held: an admissible irreversible state
+            // whose residual is within the loose bound; they are counted with the released ones)
+            self.timings.held_bonds += self.model.held();
             self.u.copy_from_slice(&best_u);
             self.lam = best_lam;
             self.evaluate_current(lock);

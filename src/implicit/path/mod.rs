@@ -174,7 +174,8 @@ pub struct Timings {
     /// Attempts retried with the damage lock, and those the lock made converge.
     pub lock_retries: usize,
     pub lock_rescues: usize,
-    /// Bonds whose damage was held after flickering, summed over the accepted attempts.
+    /// Bonds whose damage was held after flickering: released at convergence or kept by a loose
+    /// step, summed over the attempts.
     pub held_bonds: usize,
 }
 
