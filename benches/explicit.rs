@@ -30,6 +30,11 @@ fn setup() -> (Model, Dynamics) {
 }
 
 fn cycle(c: &mut Criterion) {
+    // two workers for the parallel variant (as `rcdem run --threads 2`); ignored if the pool
+    // already exists
+    let _ = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build_global();
     let (mut model, mut d) = setup();
     let contacts = model.interactions.len() as u64;
     let mut group = c.benchmark_group("explicit");
@@ -49,6 +54,19 @@ fn cycle(c: &mut Criterion) {
     group.bench_function("laws_only", |b| {
         b.iter(|| black_box(d.forces(&mut model).force))
     });
+    // the product's parallel law pass (`rcdem run --threads 2`): the same cycle with the laws
+    // updated by two threads of the global pool
+    if rayon::current_num_threads() >= 2 {
+        model.threads = 2;
+        group.bench_function("cycle_local_damping_2_threads", |b| {
+            b.iter(|| {
+                let unb = d.forces(&mut model);
+                black_box(unb.force);
+                black_box(d.advance(&Damping::default()))
+            })
+        });
+        model.threads = 1;
+    }
     group.finish();
     println!(
         "{} bodies, {} equations, {contacts} contacts",

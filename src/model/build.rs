@@ -70,6 +70,7 @@ impl Model {
             dead_load,
             threads: 1,
             hold_flicker: false,
+            parallel_out: Default::default(),
             prescribed,
             bodies,
             dofs,

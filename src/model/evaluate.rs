@@ -3,10 +3,62 @@
 
 use super::{Model, FIXED};
 use rayon::prelude::*;
+use std::sync::Mutex;
 
 /// Below this many interactions the law updates stay serial (the threads cost more than they
 /// save).
 const PARALLEL_MIN_INTERACTIONS: usize = 1000;
+
+/// Buffers of the parallel law pass, kept by the model between evaluations: every
+/// interaction's six generalized forces and its totals, and for every equation the force slots
+/// that act on it in interaction order (a CSR list: `from[start[e]..start[e + 1]]`).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Parallel {
+    forces: Vec<f64>,
+    totals: Vec<(f64, bool, bool)>,
+    start: Vec<usize>,
+    from: Vec<u32>,
+}
+
+impl Parallel {
+    fn new(interactions: &[crate::interaction::Interaction], dofs: &super::Dofs, n: usize) -> Self {
+        let mut count = vec![0usize; n + 1];
+        let eqs = |i: &crate::interaction::Interaction| {
+            let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
+            [ea[0], ea[1], ea[2], eb[0], eb[1], eb[2]]
+        };
+        for i in interactions {
+            for e in eqs(i) {
+                if e != FIXED {
+                    count[e + 1] += 1;
+                }
+            }
+        }
+        for e in 0..n {
+            count[e + 1] += count[e];
+        }
+        let start = count.clone();
+        let mut from = vec![0u32; start[n]];
+        for (k, i) in interactions.iter().enumerate() {
+            for (j, e) in eqs(i).into_iter().enumerate() {
+                if e != FIXED {
+                    from[count[e]] = (6 * k + j) as u32;
+                    count[e] += 1;
+                }
+            }
+        }
+        Parallel {
+            forces: vec![0.0; 6 * interactions.len()],
+            totals: vec![(0.0, false, false); interactions.len()],
+            start,
+            from,
+        }
+    }
+
+    fn stale(&self, interactions: usize, n: usize) -> bool {
+        self.totals.len() != interactions || self.start.len() != n + 1
+    }
+}
 
 /// Totals of one evaluation.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -32,6 +84,7 @@ impl Model {
             prescribed,
             threads,
             hold_flicker,
+            parallel_out,
             ..
         } = self;
         let hold_flicker = *hold_flicker;
@@ -62,26 +115,55 @@ impl Model {
             [ea[0], ea[1], ea[2], eb[0], eb[1], eb[2]]
         };
         if *threads > 1 && interactions.len() >= PARALLEL_MIN_INTERACTIONS {
-            // the parallel pass leaves each interaction's forces, equations and totals in a
-            // compact buffer, which the serial sum reads in interaction order
-            let chunk = interactions.len().div_ceil(*threads);
-            let mut out = vec![([0.0; 6], [0usize; 6], (0.0, false, false)); interactions.len()];
-            interactions
-                .par_chunks_mut(chunk)
-                .zip(out.par_chunks_mut(chunk))
-                .for_each(|(c, o)| {
-                    for (i, slot) in c.iter_mut().zip(o.iter_mut()) {
-                        update(i);
-                        let r = &i.response;
-                        *slot = (
-                            i.forces(),
-                            eqs_of(i),
-                            (r.stored, r.status.damaging, r.status.slipping),
-                        );
+            // the laws in parallel chunks, each interaction's forces into its six slots of a
+            // buffer kept by the model; then every equation gathers its contributions in
+            // interaction order (the order of the serial scatter below, so the sums are the
+            // same bit for bit), the equations again in parallel chunks
+            let p = parallel_out;
+            if p.stale(interactions.len(), f_int.len()) {
+                *p = Parallel::new(interactions, dofs, f_int.len());
+            }
+            // one chunk per worker of the pool, the same chunk to the same worker every time
+            // (`broadcast`): its interactions stay in that core's cache
+            let workers = rayon::current_num_threads().min(*threads).max(1);
+            let chunk = interactions.len().div_ceil(workers);
+            let parts: Vec<Mutex<_>> = interactions
+                .chunks_mut(chunk)
+                .zip(p.forces.chunks_mut(6 * chunk))
+                .zip(p.totals.chunks_mut(chunk))
+                .map(Mutex::new)
+                .collect();
+            rayon::broadcast(|ctx| {
+                let Some(part) = parts.get(ctx.index()) else {
+                    return;
+                };
+                let mut guard = part.lock().unwrap_or_else(|e| e.into_inner());
+                let ((c, f), t) = &mut *guard;
+                for ((i, fi), ti) in c.iter_mut().zip(f.chunks_exact_mut(6)).zip(t.iter_mut()) {
+                    update(i);
+                    fi.copy_from_slice(&i.forces());
+                    let r = &i.response;
+                    *ti = (r.stored, r.status.damaging, r.status.slipping);
+                }
+            });
+            drop(parts);
+            let eq_chunk = f_int.len().div_ceil(*threads).max(1);
+            let (forces, start, from) = (&p.forces, &p.start, &p.from);
+            f_int
+                .par_chunks_mut(eq_chunk)
+                .enumerate()
+                .for_each(|(c, fc)| {
+                    for (j, fe) in fc.iter_mut().enumerate() {
+                        let e = c * eq_chunk + j;
+                        for &slot in &from[start[e]..start[e + 1]] {
+                            *fe += forces[slot as usize];
+                        }
                     }
                 });
-            for (f, eqs, r) in &out {
-                add(f, eqs, *r);
+            for &(stored, damaging, slipping) in &p.totals {
+                ev.stored += stored;
+                ev.damaging += damaging as usize;
+                ev.slipping += slipping as usize;
             }
         } else {
             // one pass: each interaction is updated and summed while it is in cache

@@ -101,6 +101,9 @@ pub struct Model {
     /// Hold the damage of bonds that flicker between loading and unloading within an attempt
     /// (set by the implicit iteration; see [`crate::interaction::Interaction::evaluate`]).
     pub hold_flicker: bool,
+    /// Per-interaction results of the parallel law pass, kept between evaluations (allocating
+    /// them anew each time cost more than the second thread gained).
+    pub(crate) parallel_out: evaluate::Parallel,
 }
 
 impl Model {
