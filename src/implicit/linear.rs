@@ -12,6 +12,11 @@ pub fn solve_linear(model: &mut Model, p_n: f64) -> Result<Vec<f64>, SolverError
     model.check_support()?;
     let n = model.n_eq();
     let mut system = System::new(model, Par::Seq)?;
+    // one solve: faer's own (the reference the solver's loops are tested against). The explicit
+    // Mohr–Coulomb patch test (`tests/explicit_chain.rs`) starts from this response and its
+    // energy error under adaptive damping moves from 4.3e-3 to 8.1e-3 with the round-off of the
+    // other solve (the dissipation of its softening increments is that sensitive to the start)
+    system.faer_solves = true;
     let zero = vec![0.0; n];
     let mut f_int = vec![0.0; n];
     model.evaluate(&zero, false, &mut f_int);
