@@ -14,6 +14,10 @@ const JUMP_TOLERANCE: f64 = 1e-3;
 /// (and the jump fails if that does not converge) instead of failing at once.
 const NEAR_MISS: f64 = 10.0;
 
+/// A relaxed state the static completion could not finish is relaxed on to
+/// `JUMP_TOLERANCE / TIGHTER` before it stands.
+const TIGHTER: f64 = 10.0;
+
 impl State<'_> {
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
     /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
@@ -105,12 +109,34 @@ impl State<'_> {
                 }
             )),
             Err(_) => {
-                // the relaxed state stands (the next step removes its residual)
-                self.u.copy_from_slice(&u_j);
-                self.lam = lam_j;
+                // the relaxed state stands, relaxed on to a tenth of the tolerance first: the
+                // next step removes what residual is left, and the energy balance of that step is
+                // off by the work of it (AE0 seed 1 at 5.2 kN: 3.6e-3 W from a state left at 1e-3)
+                let (du, dlam) = (dy.u.clone(), r.load);
+                let tight = relax::Stop {
+                    tolerance: JUMP_TOLERANCE / TIGHTER,
+                    ..stop
+                };
+                let more = relax::relax(
+                    self.model,
+                    &mut dy,
+                    &Damping::Adaptive,
+                    Some(&loading),
+                    &tight,
+                );
+                let cycles = r.cycles + more.cycles;
+                if more.converged && !more.diverged {
+                    self.u.copy_from_slice(&dy.u);
+                    self.lam = more.load;
+                    self.evaluate_current(false);
+                    self.factored_at = None;
+                    return Ok((cycles, more.ratio));
+                }
+                self.u.copy_from_slice(&du);
+                self.lam = dlam;
                 self.evaluate_current(false);
                 self.factored_at = None;
-                Ok((r.cycles, r.ratio))
+                Ok((cycles, r.ratio))
             }
         }
     }
