@@ -71,6 +71,7 @@ impl Model {
             threads: 1,
             hold_flicker: false,
             parallel_out: Default::default(),
+            body_u: Vec::new(),
             prescribed,
             bodies,
             dofs,

@@ -85,17 +85,22 @@ impl Model {
             threads,
             hold_flicker,
             parallel_out,
+            body_u,
             ..
         } = self;
         let hold_flicker = *hold_flicker;
-        let update = |i: &mut crate::interaction::Interaction| {
-            let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
-            let (pa, pb) = (prescribed[i.a], prescribed[i.b]);
-            let mut d = [0.0; 6];
+        // every body's displacement once (fixed DOFs at their prescribed values): each
+        // interaction then reads two entries instead of looking up six equations
+        body_u.resize(dofs.eq.len(), [0.0; 3]);
+        for ((ub, e), p) in body_u.iter_mut().zip(&dofs.eq).zip(prescribed.iter()) {
             for k in 0..3 {
-                d[k] = if ea[k] == FIXED { pa[k] } else { u[ea[k]] };
-                d[k + 3] = if eb[k] == FIXED { pb[k] } else { u[eb[k]] };
+                ub[k] = if e[k] == FIXED { p[k] } else { u[e[k]] };
             }
+        }
+        let body_u = &*body_u;
+        let update = |i: &mut crate::interaction::Interaction| {
+            let (da, db) = (body_u[i.a], body_u[i.b]);
+            let d = [da[0], da[1], da[2], db[0], db[1], db[2]];
             i.evaluate(&d, lock, hold_flicker);
         };
         let mut ev = Evaluation::default();

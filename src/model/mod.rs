@@ -104,6 +104,8 @@ pub struct Model {
     /// Per-interaction results of the parallel law pass, kept between evaluations (allocating
     /// them anew each time cost more than the second thread gained).
     pub(crate) parallel_out: evaluate::Parallel,
+    /// Every body's displacement `[ux, uy, θ]` at the last evaluation (work space).
+    pub(crate) body_u: Vec<[f64; 3]>,
 }
 
 impl Model {
