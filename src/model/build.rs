@@ -72,6 +72,7 @@ impl Model {
             hold_flicker: false,
             parallel_out: Default::default(),
             body_u: Vec::new(),
+            body_f: Vec::new(),
             prescribed,
             bodies,
             dofs,

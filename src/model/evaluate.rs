@@ -86,6 +86,7 @@ impl Model {
             hold_flicker,
             parallel_out,
             body_u,
+            body_f,
             ..
         } = self;
         let hold_flicker = *hold_flicker;
@@ -105,20 +106,6 @@ impl Model {
         };
         let mut ev = Evaluation::default();
         f_int.fill(0.0);
-        let mut add = |f: &[f64; 6], eqs: &[usize; 6], r: (f64, bool, bool)| {
-            ev.stored += r.0;
-            ev.damaging += r.1 as usize;
-            ev.slipping += r.2 as usize;
-            for k in 0..6 {
-                if eqs[k] != FIXED {
-                    f_int[eqs[k]] += f[k];
-                }
-            }
-        };
-        let eqs_of = |i: &crate::interaction::Interaction| {
-            let (ea, eb) = (dofs.eq[i.a], dofs.eq[i.b]);
-            [ea[0], ea[1], ea[2], eb[0], eb[1], eb[2]]
-        };
         if *threads > 1 && interactions.len() >= PARALLEL_MIN_INTERACTIONS {
             // the laws in parallel chunks, each interaction's forces into its six slots of a
             // buffer kept by the model; then every equation gathers its contributions in
@@ -171,12 +158,34 @@ impl Model {
                 ev.slipping += slipping as usize;
             }
         } else {
-            // one pass: each interaction is updated and summed while it is in cache
+            // one pass: each interaction is updated and its forces summed per body while it is
+            // in cache; then every body's sums go to its equations (each equation belongs to
+            // one body DOF, so its contributions are added in interaction order, as in the
+            // parallel gather)
+            body_f.clear();
+            body_f.resize(dofs.eq.len(), [0.0; 3]);
             for i in interactions.iter_mut() {
                 update(i);
                 let r = &i.response;
-                let totals = (r.stored, r.status.damaging, r.status.slipping);
-                add(&i.forces(), &eqs_of(i), totals);
+                ev.stored += r.stored;
+                ev.damaging += r.status.damaging as usize;
+                ev.slipping += r.status.slipping as usize;
+                let f = i.forces();
+                let fa = &mut body_f[i.a];
+                for k in 0..3 {
+                    fa[k] += f[k];
+                }
+                let fb = &mut body_f[i.b];
+                for k in 0..3 {
+                    fb[k] += f[k + 3];
+                }
+            }
+            for (e, bf) in dofs.eq.iter().zip(body_f.iter()) {
+                for k in 0..3 {
+                    if e[k] != FIXED {
+                        f_int[e[k]] = bf[k];
+                    }
+                }
             }
         }
         ev

@@ -106,6 +106,8 @@ pub struct Model {
     pub(crate) parallel_out: evaluate::Parallel,
     /// Every body's displacement `[ux, uy, θ]` at the last evaluation (work space).
     pub(crate) body_u: Vec<[f64; 3]>,
+    /// Every body's summed interaction forces at the last serial evaluation (work space).
+    pub(crate) body_f: Vec<[f64; 3]>,
 }
 
 impl Model {
