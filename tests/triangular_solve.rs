@@ -77,33 +77,34 @@ fn check(model: &Model, system: &mut System) {
         .all(|(a, b)| a.to_bits() == b.to_bits()));
 }
 
+/// The beam's system with the secant matrix of the model as evaluated at `u`, factored.
+fn factored_at(model: &mut Model, system: Option<System>, u: &[f64]) -> (System, usize) {
+    let n = model.n_eq();
+    let mut system = system.unwrap_or_else(|| System::new(model, faer::Par::Seq).unwrap());
+    let mut f = vec![0.0; n];
+    let ev = model.evaluate(u, false, &mut f);
+    system.assemble(model, FLOOR);
+    system.factorize().unwrap();
+    (system, ev.damaging)
+}
+
 #[test]
 fn supernodal_loops_equal_faer_on_the_virgin_matrix() {
     let mut model = beam();
-    let n = model.n_eq();
-    let mut system = System::new(&model, faer::Par::Seq).unwrap();
-    let mut f = vec![0.0; n];
-    model.evaluate(&vec![0.0; n], false, &mut f);
-    system.assemble(&model, FLOOR);
-    system.factorize().unwrap();
+    let zero = vec![0.0; model.n_eq()];
+    let (mut system, _) = factored_at(&mut model, None, &zero);
     check(&model, &mut system);
 }
 
 #[test]
 fn supernodal_loops_equal_faer_on_a_softened_matrix() {
     let mut model = beam();
-    let n = model.n_eq();
-    let mut system = System::new(&model, faer::Par::Seq).unwrap();
-    let mut f = vec![0.0; n];
-    model.evaluate(&vec![0.0; n], false, &mut f);
-    system.assemble(&model, FLOOR);
-    system.factorize().unwrap();
+    let zero = vec![0.0; model.n_eq()];
+    let (mut system, _) = factored_at(&mut model, None, &zero);
     let u1 = system.solve(&model.load).unwrap();
     // load far past cracking: many contacts damaged, the secant matrix softened
     let u: Vec<f64> = u1.iter().map(|v| v * 5000.0).collect();
-    let ev = model.evaluate(&u, false, &mut f);
-    assert!(ev.damaging > 10, "{ev:?}");
-    system.assemble(&model, FLOOR);
-    system.factorize().unwrap();
+    let (mut system, damaging) = factored_at(&mut model, Some(system), &u);
+    assert!(damaging > 10, "{damaging} damaging contacts");
     check(&model, &mut system);
 }

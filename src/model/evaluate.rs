@@ -3,7 +3,6 @@
 
 use super::{Model, FIXED};
 use rayon::prelude::*;
-use std::sync::Mutex;
 
 /// Below this many interactions the law updates stay serial (the threads cost more than they
 /// save).
@@ -115,30 +114,19 @@ impl Model {
             if p.stale(interactions.len(), f_int.len()) {
                 *p = Parallel::new(interactions, dofs, f_int.len());
             }
-            // one chunk per worker of the pool, the same chunk to the same worker every time
-            // (`broadcast`): its interactions stay in that core's cache
-            let workers = rayon::current_num_threads().min(*threads).max(1);
-            let chunk = interactions.len().div_ceil(workers);
-            let parts: Vec<Mutex<_>> = interactions
-                .chunks_mut(chunk)
-                .zip(p.forces.chunks_mut(6 * chunk))
-                .zip(p.totals.chunks_mut(chunk))
-                .map(Mutex::new)
-                .collect();
-            rayon::broadcast(|ctx| {
-                let Some(part) = parts.get(ctx.index()) else {
-                    return;
-                };
-                let mut guard = part.lock().unwrap_or_else(|e| e.into_inner());
-                let ((c, f), t) = &mut *guard;
-                for ((i, fi), ti) in c.iter_mut().zip(f.chunks_exact_mut(6)).zip(t.iter_mut()) {
-                    update(i);
-                    fi.copy_from_slice(&i.forces());
-                    let r = &i.response;
-                    *ti = (r.stored, r.status.damaging, r.status.slipping);
-                }
-            });
-            drop(parts);
+            let chunk = interactions.len().div_ceil(*threads);
+            interactions
+                .par_chunks_mut(chunk)
+                .zip(p.forces.par_chunks_mut(6 * chunk))
+                .zip(p.totals.par_chunks_mut(chunk))
+                .for_each(|((c, f), t)| {
+                    for ((i, fi), ti) in c.iter_mut().zip(f.chunks_exact_mut(6)).zip(t.iter_mut()) {
+                        update(i);
+                        fi.copy_from_slice(&i.forces());
+                        let r = &i.response;
+                        *ti = (r.stored, r.status.damaging, r.status.slipping);
+                    }
+                });
             let eq_chunk = f_int.len().div_ceil(*threads).max(1);
             let (forces, start, from) = (&p.forces, &p.start, &p.from);
             f_int
