@@ -38,6 +38,7 @@ pub struct Kinematics {
 
 impl Kinematics {
     /// `δ = B d`.
+    #[inline]
     pub fn relative(&self, d: &[f64; 6]) -> Rel {
         let mut rel = [0.0; 3];
         for (r, row) in rel.iter_mut().zip(&self.rows) {
@@ -47,6 +48,7 @@ impl Kinematics {
     }
 
     /// `f = Σ_i F_i B_iᵀ`.
+    #[inline]
     pub fn forces(&self, force: &[f64; 3]) -> [f64; 6] {
         let mut f = [0.0; 6];
         for (fi, row) in force.iter().zip(&self.rows) {
@@ -147,6 +149,7 @@ impl Interaction {
     /// with a residual floor (AE8: 1e-4–1e-3 F_ref with 3 of 14 damaging bonds alternating); the
     /// held damage is an admissible irreversible state near the kink, a milder form of the
     /// step's damage lock (SPEC §5) that leaves every other bond free.
+    #[inline]
     pub fn evaluate(&mut self, d: &[f64; 6], lock: bool, hold_flicker: bool) -> &Response {
         let rel = self.kin.relative(d);
         // a held damage stays in force until the attempt is committed or rolled back, so that
@@ -156,16 +159,21 @@ impl Interaction {
         } else {
             self.held
         };
-        let (r, t) = self
-            .law
-            .respond_with(&self.committed, rel, d_min, self.frozen);
+        self.law.respond_into(
+            &self.committed,
+            rel,
+            d_min,
+            self.frozen,
+            &mut self.response,
+            &mut self.trial,
+        );
         if lock {
-            self.damage_lock = self.damage_lock.max(t.damage);
+            self.damage_lock = self.damage_lock.max(self.trial.damage);
         }
         if hold_flicker {
-            let damaging = r.status.damaging;
+            let damaging = self.response.status.damaging;
             if damaging {
-                self.last_damaging = t.damage;
+                self.last_damaging = self.trial.damage;
             }
             if damaging != self.was_damaging {
                 self.was_damaging = damaging;
@@ -175,8 +183,6 @@ impl Interaction {
                 }
             }
         }
-        self.trial = t;
-        self.response = r;
         &self.response
     }
 
@@ -221,6 +227,7 @@ impl Interaction {
     }
 
     /// Element force vector of the trial state.
+    #[inline]
     pub fn forces(&self) -> [f64; 6] {
         self.kin.forces(&self.response.force)
     }

@@ -101,6 +101,7 @@ impl Law {
 
     /// As [`Law::respond_locked`]; with `frozen` the damage may not grow at all (the contact is
     /// held on its secant: used to select the localized branch, see `implicit::path`).
+    #[inline]
     pub fn respond_with(
         &self,
         h: &History,
@@ -112,6 +113,23 @@ impl Law {
             Law::MohrCoulomb(l) => l.respond_full(h, rel, d_min, frozen),
             Law::ElastoPlastic(l) => l.respond(h, rel),
             Law::Elastic(l) => l.respond(h, rel),
+        }
+    }
+
+    /// [`Law::respond_with`] written into `response` and `new` (the law pass).
+    #[inline]
+    pub fn respond_into(
+        &self,
+        h: &History,
+        rel: Rel,
+        d_min: f64,
+        frozen: bool,
+        response: &mut Response,
+        new: &mut History,
+    ) {
+        match self {
+            Law::MohrCoulomb(l) => l.respond_into(h, rel, d_min, frozen, response, new),
+            _ => (*response, *new) = self.respond_with(h, rel, d_min, frozen),
         }
     }
 

@@ -83,6 +83,7 @@ impl MohrCoulomb {
 
     /// The full law: damage at least `d_min`; with `frozen` the envelopes do not advance (κ and D
     /// stay at their converged values; friction still slides).
+    #[inline]
     pub fn respond_full(
         &self,
         h: &History,
@@ -90,20 +91,39 @@ impl MohrCoulomb {
         d_min: f64,
         frozen: bool,
     ) -> (Response, History) {
+        let (mut response, mut new) = (Response::default(), *h);
+        self.respond_into(h, rel, d_min, frozen, &mut response, &mut new);
+        (response, new)
+    }
+
+    /// [`MohrCoulomb::respond_full`] written into `response` and `new` (the law pass keeps them
+    /// in the interaction: returning the pair by value cost a stack copy per evaluation).
+    #[inline(always)]
+    pub fn respond_into(
+        &self,
+        h: &History,
+        rel: Rel,
+        d_min: f64,
+        frozen: bool,
+        response: &mut Response,
+        new: &mut History,
+    ) {
         let (dn, ds) = (rel[0], rel[1]);
         if h.damage == 0.0 && d_min <= 0.0 {
             let (kappa_n, kappa_s) = self.kappas(h, dn, ds, frozen);
             if self.kn * kappa_n < ELASTIC_MARGIN * self.tension.s0
                 && self.ks * kappa_s < ELASTIC_MARGIN * self.shear.s0
             {
-                return self.intact(h, rel, kappa_n, kappa_s);
+                self.intact(h, rel, kappa_n, kappa_s, response, new);
+                return;
             }
         }
-        self.general(h, rel, d_min, frozen)
+        (*response, *new) = self.general(h, rel, d_min, frozen);
     }
 
     /// The largest normal opening κ_n and effective shear displacement κ_s reached, with the
     /// current `δ_n`, `δ_s` (steps 2–3; held at the converged values when `frozen`).
+    #[inline(always)]
     fn kappas(&self, h: &History, dn: f64, ds: f64, frozen: bool) -> (f64, f64) {
         if frozen {
             return (h.kappa_n, h.kappa_s);
@@ -114,6 +134,7 @@ impl MohrCoulomb {
     }
 
     /// Steps 1–7 in general (any damage, either envelope).
+    #[inline(never)]
     fn general(&self, h: &History, rel: Rel, d_min: f64, frozen: bool) -> (Response, History) {
         let (dn, ds) = (rel[0], rel[1]);
         let (kn, ks, mu) = (self.kn, self.ks, self.mu);
@@ -224,27 +245,36 @@ impl MohrCoulomb {
     /// after): linear elastic, no slip, nothing dissipated — the same numbers, bit for bit, as
     /// the general path of [`MohrCoulomb::respond_full`] takes with `D = 0`, without its damage
     /// and dissipation terms (most bonds of a beam are in this state at every iteration).
-    fn intact(&self, h: &History, rel: Rel, kappa_n: f64, kappa_s: f64) -> (Response, History) {
+    #[inline(always)]
+    fn intact(
+        &self,
+        h: &History,
+        rel: Rel,
+        kappa_n: f64,
+        kappa_s: f64,
+        response: &mut Response,
+        new: &mut History,
+    ) {
         let (dn, ds) = (rel[0], rel[1]);
         let (kn, ks) = (self.kn, self.ks);
         let force = [kn * dn, ks * ds, 0.0];
-        let stored = 0.5 * kn * (dn * dn) + 0.5 * ks * ds * ds;
-        let new = History {
+        *new = History {
             kappa_n,
             kappa_s,
+            rel,
+            force,
             ..*h
         };
-        let response = Response {
+        *response = Response {
             force,
             secant: [kn, ks, 0.0],
-            stored,
+            stored: 0.5 * kn * (dn * dn) + 0.5 * ks * ds * ds,
             status: Status {
                 damaging: false,
                 slipping: false,
                 open: dn > 0.0,
             },
         };
-        (response, with_state(new, rel, force))
     }
 }
 
