@@ -25,6 +25,8 @@ pub struct Unbalanced {
     pub stored: f64,
     /// Interactions whose damage grew in this evaluation (from the converged history).
     pub damaging: usize,
+    /// Largest growth of an interaction's damage over its committed value.
+    pub damage_growth: f64,
 }
 
 /// The state of the explicit scheme: displacement, velocity, forces, masses.
@@ -165,6 +167,7 @@ impl Dynamics {
             moment: m2.sqrt(),
             stored: ev.stored,
             damaging: ev.damaging,
+            damage_growth: ev.damage_growth,
         }
     }
 

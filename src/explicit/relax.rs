@@ -107,14 +107,6 @@ fn creates_energy(dynamics: &Dynamics, kinetic: f64, first_stored: f64) -> bool 
         && kinetic > 2.0 * (first_stored + dynamics.external_work_since_rest()).abs()
 }
 
-/// Whether some interaction's trial damage exceeds its committed damage by more than `step`.
-pub fn damage_grew(model: &Model, step: f64) -> bool {
-    model
-        .interactions
-        .iter()
-        .any(|i| i.trial.damage - i.committed.damage > step)
-}
-
 /// The implicit solver's step limits on the trial state (SPEC §5 "Step control"): no damage
 /// grows by more than `max_increment` over its committed value and no contact goes from intact
 /// to broken. Returns what was violated.
@@ -155,7 +147,7 @@ pub fn relax(
         let unb = dynamics.forces(model);
         laws_s += t.elapsed().as_secs_f64();
         if let Some(step) = stop.sub_commit {
-            if unb.damaging > 0 && damage_grew(model, step) {
+            if unb.damage_growth > step {
                 model.commit();
                 sub_commits += 1;
             }

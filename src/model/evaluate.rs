@@ -14,7 +14,7 @@ const PARALLEL_MIN_INTERACTIONS: usize = 1000;
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Parallel {
     forces: Vec<f64>,
-    totals: Vec<(f64, bool, bool)>,
+    totals: Vec<(f64, bool, bool, f64)>,
     start: Vec<usize>,
     from: Vec<u32>,
 }
@@ -48,7 +48,7 @@ impl Parallel {
         }
         Parallel {
             forces: vec![0.0; 6 * interactions.len()],
-            totals: vec![(0.0, false, false); interactions.len()],
+            totals: vec![(0.0, false, false, 0.0); interactions.len()],
             start,
             from,
         }
@@ -68,6 +68,8 @@ pub struct Evaluation {
     pub damaging: usize,
     /// Interactions whose friction or plastic slip changed.
     pub slipping: usize,
+    /// Largest growth of an interaction's damage over its committed value (0 when none grew).
+    pub damage_growth: f64,
 }
 
 impl Model {
@@ -124,7 +126,12 @@ impl Model {
                         update(i);
                         fi.copy_from_slice(&i.forces());
                         let r = &i.response;
-                        *ti = (r.stored, r.status.damaging, r.status.slipping);
+                        *ti = (
+                            r.stored,
+                            r.status.damaging,
+                            r.status.slipping,
+                            i.trial.damage - i.committed.damage,
+                        );
                     }
                 });
             let eq_chunk = f_int.len().div_ceil(*threads).max(1);
@@ -140,10 +147,11 @@ impl Model {
                         }
                     }
                 });
-            for &(stored, damaging, slipping) in &p.totals {
+            for &(stored, damaging, slipping, growth) in &p.totals {
                 ev.stored += stored;
                 ev.damaging += damaging as usize;
                 ev.slipping += slipping as usize;
+                ev.damage_growth = ev.damage_growth.max(growth);
             }
         } else {
             // one pass: each interaction is updated and its forces summed per body while it is
@@ -158,6 +166,7 @@ impl Model {
                 ev.stored += r.stored;
                 ev.damaging += r.status.damaging as usize;
                 ev.slipping += r.status.slipping as usize;
+                ev.damage_growth = ev.damage_growth.max(i.trial.damage - i.committed.damage);
                 let f = i.forces();
                 let fa = &mut body_f[i.a];
                 for k in 0..3 {
