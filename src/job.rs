@@ -191,6 +191,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         lock_retries: outcome.timings.lock_retries,
         lock_rescues: outcome.timings.lock_rescues,
         held_bonds: outcome.timings.held_bonds,
+        settled_jumps: outcome.timings.settled_jumps,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

@@ -116,6 +116,9 @@ pub struct Summary {
     /// Bonds whose damage was held after flickering between loading and unloading: released at
     /// convergence or kept by a loose step, summed over the attempts (implicit).
     pub held_bonds: usize,
+    /// Dynamic jumps done by the preconditioned relaxation, after the explicit relaxation took
+    /// more than its cycle limit (implicit).
+    pub settled_jumps: usize,
 }
 
 impl Summary {

@@ -5,6 +5,7 @@
 mod triangular;
 
 use crate::error::SystemError;
+use crate::interaction::Interaction;
 use crate::model::{Model, DOF_NAMES, FIXED};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -130,10 +131,16 @@ impl System {
     /// Scatter the secant element matrices of the model's current (trial) state; no allocation.
     /// `floor` is the smallest stiffness fraction kept in the matrix (damage clamp).
     pub fn assemble(&mut self, model: &Model, floor: f64) {
+        self.assemble_with(model, |i| i.matrix_stiffness(floor));
+    }
+
+    /// Assemble `Σ_c B_cᵀ diag(k(c)) B_c` with the per-component stiffnesses `k` of every
+    /// interaction (the secant matrix with [`System::assemble`]).
+    pub fn assemble_with(&mut self, model: &Model, k: impl Fn(&Interaction) -> [f64; 3]) {
         let v = self.a.val_mut();
         v.fill(0.0);
         for (i, s) in model.interactions.iter().zip(&self.slots) {
-            let k = i.secant_matrix(floor);
+            let k = i.kin.stiffness(&k(i));
             for (idx, &slot) in s.iter().enumerate() {
                 if slot != FIXED {
                     v[slot] += k[(idx / 6, idx % 6)];

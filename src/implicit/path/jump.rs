@@ -18,6 +18,46 @@ const NEAR_MISS: f64 = 10.0;
 /// `JUMP_TOLERANCE / TIGHTER` before it stands.
 const TIGHTER: f64 = 10.0;
 
+/// Cycle cap of one stage of an explicit relaxation, and the cycles without progress after
+/// which it has stalled.
+const MAX_CYCLES: usize = 400_000;
+const STALL_CYCLES: usize = 50_000;
+
+/// The state a jump starts from: the committed histories (the relaxations commit as they go)
+/// and the iterate.
+struct Start {
+    committed: Vec<(crate::law::History, f64)>,
+    u: Vec<f64>,
+    lam: f64,
+}
+
+impl Start {
+    fn take(st: &State<'_>) -> Start {
+        Start {
+            committed: st
+                .model
+                .interactions
+                .iter()
+                .map(|i| (i.committed, i.committed_stored))
+                .collect(),
+            u: st.u.clone(),
+            lam: st.lam,
+        }
+    }
+
+    fn restore(&self, st: &mut State<'_>) {
+        for (i, &(h, stored)) in st.model.interactions.iter_mut().zip(&self.committed) {
+            i.committed = h;
+            i.committed_stored = stored;
+        }
+        st.model.rollback();
+        st.u.copy_from_slice(&self.u);
+        st.lam = self.lam;
+        st.evaluate_current(false);
+        st.factored_at = None;
+    }
+}
+
 impl State<'_> {
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
     /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
@@ -27,11 +67,70 @@ impl State<'_> {
     /// by up to 1.9e-3 W on AE0, where the limits of the last halving level are waived). Returns
     /// the cycles plus iterations and the final residual; the model is left at the new state
     /// (committed by the caller).
+    ///
+    /// The explicit relaxation may take [`super::Settings::jump_cycles`] cycles; a jump it has
+    /// not finished by then (or that fails) is done again from its start by the preconditioned
+    /// relaxation ([`State::settle`]), and if that fails too, by the explicit relaxation without
+    /// that limit. After the first jump done by the preconditioned relaxation, the later jumps of
+    /// the run start with it.
     pub(super) fn snap_through(
         &mut self,
         step: usize,
         push: f64,
         peak: f64,
+    ) -> Result<(usize, f64), String> {
+        // a model whose relaxation outlasted the limit once (the stiff bond) does so at every
+        // jump: the later jumps skip the explicit relaxation
+        let budget = if self.settle_first {
+            0
+        } else {
+            self.s.jump_cycles
+        };
+        let start = Start::take(self);
+        let explicit = if budget > 0 {
+            self.relax_explicitly(step, push, peak, budget.min(MAX_CYCLES))
+        } else {
+            Err("no explicit relaxation".to_string())
+        };
+        let slow = match explicit {
+            Ok(done) => return Ok(done),
+            Err(e) => e,
+        };
+        start.restore(self);
+        let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
+        let trace = std::env::var_os("RCDEM_TRACE").is_some();
+        match self.settle(step, &hold, push, &start.u, start.lam) {
+            Ok(c) => {
+                self.timings.settled_jumps += 1;
+                self.settle_first = true;
+                if trace {
+                    eprintln!("jump {step}: settled in {} cycles ({slow})", c.iterations);
+                }
+                self.factored_at = None;
+                Ok((budget.min(MAX_CYCLES) + c.iterations, c.residual))
+            }
+            Err(e) if budget < MAX_CYCLES => {
+                if trace {
+                    eprintln!("jump {step}: {e}; relaxed explicitly without a cycle limit");
+                }
+                start.restore(self);
+                self.relax_explicitly(step, push, peak, MAX_CYCLES)
+                    .map_err(|e2| format!("{e2} (the preconditioned relaxation: {e})"))
+            }
+            Err(e) => {
+                start.restore(self);
+                Err(format!("{slow}; the preconditioned relaxation: {e}"))
+            }
+        }
+    }
+
+    /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage.
+    fn relax_explicitly(
+        &mut self,
+        step: usize,
+        push: f64,
+        peak: f64,
+        max_cycles: usize,
     ) -> Result<(usize, f64), String> {
         use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, Dynamics};
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
@@ -44,13 +143,13 @@ impl State<'_> {
         dy.set_masses(self.model, &MassScaling::default(), 1.0);
         let stop = relax::Stop {
             tolerance: JUMP_TOLERANCE,
-            max_cycles: 400_000,
+            max_cycles,
             peak,
             force_scale: self.f_scale,
             moment_arm: self.model.mean_radius,
             divergence: 1e6,
             sub_commit: Some(0.05),
-            stall_cycles: 50_000,
+            stall_cycles: STALL_CYCLES.min(max_cycles),
             abort_on_limits: None,
         };
         // Decision: Underwood's adaptive viscous damping, not Cundall's local damping. Measured

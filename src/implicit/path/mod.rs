@@ -18,6 +18,7 @@ mod branch;
 mod iteration;
 mod jump;
 mod limits;
+mod settle;
 
 /// Solver settings (defaults documented on [`crate::scenario::SolverParams`]).
 #[derive(Debug, Clone)]
@@ -56,6 +57,9 @@ pub struct Settings {
     pub fallback_steps: usize,
     /// Under `auto`, cross a snap-through that no control can follow by a dynamic jump.
     pub snap_through: bool,
+    /// Cycles the explicit relaxation of a dynamic jump may take before the jump is done again
+    /// from its start by the preconditioned relaxation (`settle.rs`); 0 = that one at once.
+    pub jump_cycles: usize,
     /// Newton with the consistent tangent of the loading contacts as a Woodbury correction of
     /// the secant factor (`tangent`); off = secant modified Newton.
     pub consistent_tangent: bool,
@@ -89,6 +93,7 @@ impl Default for Settings {
             step_cap: None,
             fallback_steps: 5,
             snap_through: true,
+            jump_cycles: JUMP_CYCLES,
             consistent_tangent: false,
             hold_flicker: true,
             par: Par::Seq,
@@ -177,6 +182,8 @@ pub struct Timings {
     /// Bonds whose damage was held after flickering: released at convergence or kept by a loose
     /// step, summed over the attempts.
     pub held_bonds: usize,
+    /// Dynamic jumps done by the preconditioned relaxation (`settle.rs`).
+    pub settled_jumps: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -252,6 +259,9 @@ struct State<'a> {
     size: f64,
     /// Branch-selection re-solves that failed since the last one that was taken.
     localize_misses: usize,
+    /// A jump of this run outlasted the explicit relaxation's cycle limit: the later jumps go
+    /// to the preconditioned relaxation at once.
+    settle_first: bool,
 }
 
 impl<'a> State<'a> {
@@ -345,6 +355,12 @@ impl<'a> State<'a> {
 /// Smallest stiffness fraction kept in the matrix (SPEC §5: damage clamped at 1 − 1e−6).
 const MATRIX_FLOOR: f64 = 1e-6;
 
+/// Default of [`Settings::jump_cycles`]. The explicit relaxations of AE8 and AE0 (bond
+/// K = 0.001) take 340–7,300 cycles and stay as they were; those of the beams with the stiff
+/// bond K = 5 took 30,000–130,000 cycles (30–60 s each, 90 % of the run), where the
+/// preconditioned relaxation takes 60–400 cycles of a solve and a law update each.
+pub const JUMP_CYCLES: usize = 10_000;
+
 /// Halvings of a step's own control before other controls are tried (auto).
 const OWN_HALVINGS: usize = 3;
 
@@ -437,6 +453,7 @@ pub fn run(
         monotone_cmod: false,
         size,
         localize_misses: 0,
+        settle_first: false,
     };
     // force scale: a thousandth of the mean contact strength
     st.f_scale = 1e-3 * st.model.mean_contact_strength().unwrap_or(1.0);
