@@ -2,7 +2,7 @@
 //! damping) from a pushed loading plate to the next static equilibrium, where no control follows
 //! the path.
 
-use super::State;
+use super::{State, Timings};
 use crate::implicit::constraint::{Constraint, ControlKind};
 
 /// Unbalanced-force ratio (in F_ref) at which the dynamic relaxation of a jump stops; the
@@ -99,7 +99,18 @@ impl State<'_> {
         start.restore(self);
         let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
         let trace = std::env::var_os("RCDEM_TRACE").is_some();
-        match self.settle(step, &hold, push, &start.u, start.lam) {
+        // the jump's time is one phase: the laws, solves and factorizations of the relaxation
+        // are not booked in theirs (as those of the explicit relaxation are not)
+        let phases = self.timings;
+        let settled = self.settle(step, &hold, push, &start.u, start.lam);
+        self.timings = Timings {
+            assembly: phases.assembly,
+            factorization: phases.factorization,
+            solve: phases.solve,
+            laws: phases.laws,
+            ..self.timings
+        };
+        match settled {
             Ok(c) => {
                 self.timings.settled_jumps += 1;
                 self.settle_first = true;

@@ -79,9 +79,6 @@ impl State<'_> {
         let mut last_res = f64::INFINITY;
         let mut growing = 0usize;
         for it in 0..=MAX_CYCLES {
-            if it > 0 {
-                self.timings.all_iterations += 1;
-            }
             let ev = self.evaluate_current(false);
             if ev.damage_growth > SUB_COMMIT {
                 self.model.commit();
