@@ -68,7 +68,7 @@ impl State<'_> {
     /// the cycles plus iterations and the final residual; the model is left at the new state
     /// (committed by the caller).
     ///
-    /// The explicit relaxation may take [`super::Settings::jump_cycles`] cycles; a jump it has
+    /// The explicit relaxation may take [`super::Settings::jump_cycles`] cycles per stage; a jump it has
     /// not finished by then (or that fails) is done again from its start by the preconditioned
     /// relaxation ([`State::settle`]), and if that fails too, by the explicit relaxation without
     /// that limit. After the first jump done by the preconditioned relaxation, the later jumps of

@@ -57,8 +57,10 @@ pub struct Settings {
     pub fallback_steps: usize,
     /// Under `auto`, cross a snap-through that no control can follow by a dynamic jump.
     pub snap_through: bool,
-    /// Cycles the explicit relaxation of a dynamic jump may take before the jump is done again
-    /// from its start by the preconditioned relaxation (`settle.rs`); 0 = that one at once.
+    /// Cycles each stage of the explicit relaxation of a dynamic jump (adaptive damping, local
+    /// damping after a stall, the relaxation on to a tighter tolerance) may take before the jump
+    /// is done again from its start by the preconditioned relaxation (`settle.rs`); 0 = that one
+    /// at once.
     pub jump_cycles: usize,
     /// Newton with the consistent tangent of the loading contacts as a Woodbury correction of
     /// the secant factor (`tangent`); off = secant modified Newton.
