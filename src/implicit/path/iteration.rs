@@ -26,7 +26,7 @@ const LOOSE_PROGRESS: f64 = 0.5;
 /// A step whose residual stagnates below this multiple of the tolerance is accepted as loose
 /// (contacts sitting on their envelope make the secant iteration cycle with a residual floor near
 /// 1e-5 F_ref on the paper's beams; every loose step is counted in the records).
-const LOOSE_FACTOR: f64 = 100.0;
+pub(super) const LOOSE_FACTOR: f64 = 100.0;
 
 /// A step is abandoned when its residual has not improved for this many iterations. Measured over
 /// AE8 seeds 1 and 2 and AE0 to the end of their paths (rejected attempts are about 70 % of all

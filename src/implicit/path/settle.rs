@@ -22,6 +22,7 @@
 //! first jump: its larger steps damage the neighbours of the running crack before they unload),
 //! and the path after them took 1.3–1.9 times the steps and iterations (seeds 1 and 2).
 
+use super::iteration::LOOSE_FACTOR;
 use super::{Converged, State};
 use crate::explicit::masses::{mass_stiffness, MassScaling};
 use crate::implicit::constraint::Constraint;
@@ -38,6 +39,9 @@ const REFACTOR_CYCLES: usize = 25;
 
 /// Cycle cap.
 const MAX_CYCLES: usize = 3_000;
+
+/// Cycles without a 1 % improvement of the residual after which the relaxation has stalled.
+const STALL_CYCLES: usize = 300;
 
 impl State<'_> {
     /// Factor the mass of the relaxation: the stiffnesses of the explicit masses (Eq. 8 and
@@ -78,6 +82,7 @@ impl State<'_> {
         let mut since_factor = usize::MAX;
         let mut last_res = f64::INFINITY;
         let mut growing = 0usize;
+        let (mut best_res, mut best_it) = (f64::INFINITY, 0usize);
         for it in 0..=MAX_CYCLES {
             let ev = self.evaluate_current(false);
             if ev.damage_growth > SUB_COMMIT {
@@ -111,17 +116,26 @@ impl State<'_> {
                     .map(|(a, b)| (a * b).abs())
                     .sum::<f64>();
             let gtol = (1e-10 * dtau.abs()).max(round_off);
-            if it > 0
-                && rt <= self.s.tolerance * fref
+            let balanced = rt <= self.s.tolerance * fref
                 && rr <= self.s.tolerance * fref * self.model.mean_radius
-                && g.abs() <= gtol
-            {
+                && g.abs() <= gtol;
+            if res < 0.99 * best_res {
+                (best_res, best_it) = (res, it);
+            }
+            // a residual that stopped falling within the loose bound of the step iteration is
+            // accepted as loose (contacts sliding on their friction envelope make it creep)
+            let stalled = it == MAX_CYCLES || it > best_it + STALL_CYCLES;
+            let loose = stalled && res <= LOOSE_FACTOR * self.s.tolerance && g.abs() <= gtol;
+            if it > 0 && (balanced || loose) {
                 self.factored_at = None;
                 return Ok(Converged {
                     iterations: it,
                     residual: res,
-                    loose: false,
+                    loose: !balanced,
                 });
+            }
+            if stalled {
+                break;
             }
             growing = if res > last_res { growing + 1 } else { 0 };
             last_res = res;
@@ -160,7 +174,7 @@ impl State<'_> {
             self.lam += v_lam;
         }
         Err(format!(
-            "the relaxation did not settle within {MAX_CYCLES} cycles (residual {last_res:.3e})"
+            "the relaxation did not settle (residual {last_res:.3e}, the best {best_res:.3e} at cycle {best_it})"
         ))
     }
 }
