@@ -123,7 +123,8 @@ impl State<'_> {
                 (best_res, best_it) = (res, it);
             }
             // a residual that stopped falling within the loose bound of the step iteration is
-            // accepted as loose (contacts sliding on their friction envelope make it creep)
+            // accepted as loose (contacts sliding on their friction envelope make it creep);
+            // above that bound the relaxation goes on (it can stall for a while and then fall)
             let stalled = it == MAX_CYCLES || it > best_it + STALL_CYCLES;
             let loose = stalled && res <= LOOSE_FACTOR * self.s.tolerance && g.abs() <= gtol;
             if it > 0 && (balanced || loose) {
@@ -134,7 +135,7 @@ impl State<'_> {
                     loose: !balanced,
                 });
             }
-            if stalled {
+            if it == MAX_CYCLES {
                 break;
             }
             growing = if res > last_res { growing + 1 } else { 0 };
