@@ -17,10 +17,11 @@
 //!
 //! Decision: it is the second choice of a jump, after the explicit relaxation has taken
 //! [`super::Settings::jump_cycles`] cycles. On AE10 with K = 5 (seed 1) it took the run to
-//! 2 mm in 367 s against 4,293 s to 1.05 mm, on the same curve within 1 % of load where both
-//! went; on AE8 (K = 0.001) its jumps end with more contacts damaged (77 against 49 after the
-//! first jump: its larger steps damage the neighbours of the running crack before they unload),
-//! and the path after them took 1.3–1.9 times the steps and iterations (seeds 1 and 2).
+//! 2 mm in 367 s against 4,293 s to 1.05 mm, on the same curve within 1.3 % of load where both
+//! went (to 0.66 mm); on AE8 (K = 0.001) its jumps end with more contacts damaged (77 against
+//! 49 after the first jump: its larger steps damage the neighbours of the running crack before
+//! they unload), and the path after them took 1.25–1.9 times the steps and iterations (seeds 1
+//! and 2).
 
 use super::iteration::LOOSE_FACTOR;
 use super::{Converged, State};
