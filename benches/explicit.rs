@@ -35,14 +35,16 @@ fn cycle(c: &mut Criterion) {
     let _ = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
         .build_global();
-    let (mut model, mut d) = setup();
-    let contacts = model.interactions.len() as u64;
+    let contacts = setup().0.interactions.len() as u64;
     let mut group = c.benchmark_group("explicit");
     group.throughput(Throughput::Elements(contacts));
+    // every bench starts from the same state (the cycles move the lattice on, and the speed of
+    // the law pass depends on the state it is at)
     for (name, damping) in [
         ("cycle_local_damping", Damping::default()),
         ("cycle_adaptive", Damping::Adaptive),
     ] {
+        let (mut model, mut d) = setup();
         group.bench_function(name, |b| {
             b.iter(|| {
                 let unb = d.forces(&mut model);
@@ -51,12 +53,14 @@ fn cycle(c: &mut Criterion) {
             })
         });
     }
+    let (mut model, mut d) = setup();
     group.bench_function("laws_only", |b| {
         b.iter(|| black_box(d.forces(&mut model).force))
     });
     // the product's parallel law pass (`rcdem run --threads 2`): the same cycle with the laws
     // updated by two threads of the global pool
     if rayon::current_num_threads() >= 2 {
+        let (mut model, mut d) = setup();
         model.threads = 2;
         group.bench_function("cycle_local_damping_2_threads", |b| {
             b.iter(|| {
@@ -65,7 +69,6 @@ fn cycle(c: &mut Criterion) {
                 black_box(d.advance(&Damping::default()))
             })
         });
-        model.threads = 1;
     }
     group.finish();
     println!(
