@@ -289,6 +289,11 @@ impl<'a> State<'a> {
             *f = i.matrix_stiffness(MATRIX_FLOOR);
         }
         self.timings.assembly += t.elapsed().as_secs_f64();
+        self.factor_assembled()
+    }
+
+    /// Factor the assembled matrix and solve `K⁻¹ f̂` into `du_i`, each timed in its phase.
+    fn factor_assembled(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
         self.system.factorize()?;
         self.timings.factorization += t.elapsed().as_secs_f64();

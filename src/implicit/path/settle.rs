@@ -54,14 +54,7 @@ impl State<'_> {
         self.system
             .assemble_with(self.model, |i| mass_stiffness(i, floor));
         self.timings.assembly += t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        self.system.factorize()?;
-        self.timings.factorization += t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        self.du_i.copy_from_slice(&self.model.load);
-        self.system.solve_in_place(&mut self.du_i, 1)?;
-        self.timings.solve += t.elapsed().as_secs_f64();
-        Ok(())
+        self.factor_assembled()
     }
 
     /// Relax from `(u0, λ0)` with the plate moved by `dtau` under `con` to an equilibrium of
