@@ -9,6 +9,12 @@
 //! All vectors are over the model's equations and allocated once. Prescribed equations (the
 //! loading plate) get a zero inverse mass, so they never move; the loop over the equations has
 //! no branches on the DOF kind.
+//!
+//! The plates of a spreader (four-point bending, [`super::loading`]) are held in that loop too and
+//! moved after it by their own update: each plate's velocity by its own mass and the same damping,
+//! then projected (in the metric of the masses) onto the motions that keep the gauge
+//! `Σ w_e u_e`: `v ← v − M⁻¹ w μ`, `μ = wᵀv / wᵀM⁻¹w` — the equal plate forces' multiplier,
+//! whose work on those motions is zero.
 
 use super::damping::{self, Damping, DampingSign};
 use super::masses::{dof_masses, MassScaling};
@@ -56,6 +62,10 @@ pub struct Dynamics {
     from_rest: bool,
     /// Cycles since the model was built.
     pub cycles: u64,
+    /// The plates of a spreader: `(equation, w_e)` and their velocities (see the module
+    /// documentation); empty without one.
+    spread: Vec<(usize, f64)>,
+    spread_v: Vec<f64>,
 }
 
 impl Dynamics {
@@ -88,7 +98,20 @@ impl Dynamics {
             u_rest: vec![0.0; n],
             from_rest: true,
             cycles: 0,
+            spread: Vec::new(),
+            spread_v: Vec::new(),
         }
+    }
+
+    /// State at rest at `u = 0` under `loading`: its one plate held, or its plates moved as a
+    /// spreader (module documentation).
+    pub fn loaded(model: &Model, loading: &super::Loading) -> Dynamics {
+        let mut d = Dynamics::new(model, &loading.equations());
+        if let Some(terms) = loading.spreader() {
+            d.spread = terms.to_vec();
+            d.spread_v = vec![0.0; terms.len()];
+        }
+        d
     }
 
     /// Whether equation `e` is integrated (not prescribed).
@@ -123,6 +146,7 @@ impl Dynamics {
     /// Stop every motion at the current displacement; the next step is a half step from rest.
     pub fn rest(&mut self) {
         self.v.fill(0.0);
+        self.spread_v.fill(0.0);
         self.u_rest.copy_from_slice(&self.u);
         self.from_rest = true;
     }
@@ -138,12 +162,19 @@ impl Dynamics {
 
     /// Kinetic energy `½ Σ m v²` (N·mm) of the velocities `v^{n−½}`.
     pub fn kinetic(&self) -> f64 {
-        0.5 * self
+        let plates: f64 = self
+            .spread
+            .iter()
+            .zip(&self.spread_v)
+            .map(|(&(e, _), v)| self.mass[e] * v * v)
+            .sum();
+        0.5 * (self
             .mass
             .iter()
             .zip(&self.v)
             .map(|(m, v)| m * v * v)
             .sum::<f64>()
+            + plates)
     }
 
     /// Evaluate every interaction at `u^n` (from the converged history, no damage lock) and
@@ -162,6 +193,17 @@ impl Dynamics {
             f2 += wf * r * r;
             m2 += wm * r * r;
         }
+        // the spreader's plates: what their equal forces do not balance
+        if !self.spread.is_empty() {
+            let r = |e: usize| self.f_ext[e] - self.f_int[e];
+            let w2: f64 = self.spread.iter().map(|&(_, w)| w * w).sum();
+            let s = self.spread.iter().map(|&(e, w)| w * r(e)).sum::<f64>() / w2;
+            f2 += self
+                .spread
+                .iter()
+                .map(|&(e, w)| (r(e) - s * w).powi(2))
+                .sum::<f64>();
+        }
         Unbalanced {
             force: f2.sqrt(),
             moment: m2.sqrt(),
@@ -177,19 +219,81 @@ impl Dynamics {
         let h = if self.from_rest { 0.5 } else { 1.0 };
         self.from_rest = false;
         self.cycles += 1;
-        let twice_kinetic = match *damping {
+        let (twice_kinetic, c) = match *damping {
             Damping::Local {
                 alpha,
                 sign: DampingSign::Trial,
-            } => self.advance_local::<true>(alpha, h),
+            } => (self.advance_local::<true>(alpha, h), 0.0),
             Damping::Local {
                 alpha,
                 sign: DampingSign::Previous,
-            } => self.advance_local::<false>(alpha, h),
+            } => (self.advance_local::<false>(alpha, h), 0.0),
             Damping::Adaptive => self.advance_adaptive(h),
-            Damping::None => self.advance_local::<false>(0.0, h),
+            Damping::None => (self.advance_local::<false>(0.0, h), 0.0),
         };
-        0.5 * twice_kinetic
+        let plates = if self.spread.is_empty() {
+            0.0
+        } else {
+            self.advance_spreader(damping, c, h)
+        };
+        0.5 * (twice_kinetic + plates)
+    }
+
+    /// The spreader's plates (module documentation): each acceleration by its own mass, projected
+    /// (the equal plate forces' multiplier taken out) before the damping of the cycle acts on it
+    /// (`c` the viscous coefficient of an adaptive cycle; the local damping's `α |a|` would
+    /// otherwise brake with the reaction), then the velocity projected again (the local damping is
+    /// not linear). Returns their `Σ m v²`.
+    fn advance_spreader(&mut self, damping: &Damping, c: f64, h: f64) -> f64 {
+        let mass = |e: usize| self.mass[e].max(0.0);
+        let wmw: f64 = self
+            .spread
+            .iter()
+            .filter(|&&(e, _)| mass(e) > 0.0)
+            .map(|&(e, w)| w * w / mass(e))
+            .sum();
+        if wmw <= 0.0 {
+            return 0.0;
+        }
+        let acc = |e: usize| {
+            if mass(e) > 0.0 {
+                (self.f_ext[e] - self.f_int[e]) / mass(e)
+            } else {
+                0.0
+            }
+        };
+        let mu_a = self.spread.iter().map(|&(e, w)| w * acc(e)).sum::<f64>() / wmw;
+        let mut wv = 0.0;
+        for (&(e, w), v) in self.spread.iter().zip(self.spread_v.iter_mut()) {
+            if mass(e) <= 0.0 {
+                *v = 0.0;
+                continue;
+            }
+            let a = acc(e) - w * mu_a / mass(e);
+            *v = match *damping {
+                Damping::Local { alpha, sign } => {
+                    let trial = match sign {
+                        DampingSign::Trial => *v + h * a,
+                        DampingSign::Previous => *v,
+                    };
+                    *v + h * damping::local(a, trial, alpha)
+                }
+                Damping::Adaptive => damping::viscous(*v, a, c, h),
+                Damping::None => *v + h * a,
+            };
+            wv += w * *v;
+        }
+        let mu_v = wv / wmw;
+        let mut mv2 = 0.0;
+        for (&(e, w), v) in self.spread.iter().zip(self.spread_v.iter_mut()) {
+            let m = mass(e);
+            if m > 0.0 {
+                *v -= w * mu_v / m;
+                self.u[e] += *v;
+                mv2 += m * *v * *v;
+            }
+        }
+        mv2
     }
 
     /// Cundall-damped step; `TRIAL` selects the sign of the trial velocity. Returns `Σ m v²`.
@@ -213,8 +317,8 @@ impl Dynamics {
         mv2
     }
 
-    /// Underwood step. Returns `Σ m v²`.
-    fn advance_adaptive(&mut self, h: f64) -> f64 {
+    /// Underwood step. Returns `Σ m v²` and the viscous coefficient.
+    fn advance_adaptive(&mut self, h: f64) -> (f64, f64) {
         // Rayleigh quotient of the current displacement with the local diagonal stiffness
         // k̃_e = Δf_int,e / Δu_e of the last cycle (Δu = v^{n−½}); none on a step from rest
         let (mut num, mut den) = (0.0, 0.0);
@@ -222,6 +326,16 @@ impl Dynamics {
             for e in 0..self.u.len() {
                 let (du, u) = (self.v[e], self.u[e]);
                 if du != 0.0 && self.inv_mass[e] > 0.0 {
+                    num += (self.f_int[e] - self.f_prev[e]) / du * u * u;
+                    den += self.mass[e] * u * u;
+                }
+            }
+        }
+        // the spreader's plates enter the quotient like the free equations
+        if h == 1.0 {
+            for (&(e, _), &du) in self.spread.iter().zip(&self.spread_v) {
+                if du != 0.0 && self.mass[e] > 0.0 {
+                    let u = self.u[e];
                     num += (self.f_int[e] - self.f_prev[e]) / du * u * u;
                     den += self.mass[e] * u * u;
                 }
@@ -244,6 +358,6 @@ impl Dynamics {
             *u += *v;
             mv2 += m * *v * *v;
         }
-        mv2
+        (mv2, c)
     }
 }

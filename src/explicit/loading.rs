@@ -2,14 +2,20 @@
 //! deflection gauge in prescribed increments, and the load is read from the reaction.
 //!
 //! The implicit solver loads the plate as a free body carrying `λ f̂` (SPEC §5). Here the
-//! equations of the deflection gauge `δ = Σ w_e u_e` (each loading plate's `uy`, weight ±1/n for
-//! n plates) are prescribed: `u_e = δ w_e / Σ w²`, so that every plate moves by `δ` along the
-//! load. The plates' other DOFs stay free. The load is the least-squares projection of the
-//! internal force less the dead load on the prescribed equations onto the load pattern,
-//! `P = Σ_e (f_int,e − f_dead,e) f̂_e / Σ_e f̂_e²`: at equilibrium of the implicit problem
-//! `f_int = λ f̂ + f_dead` on those equations, so `P = λ` — for one plate exactly; for two plates (four-point bending) the
-//! plates move equally here while the implicit solver gives them equal forces, and `P` is then
-//! the total plate force, which equals `λ` when the response is symmetric.
+//! deflection gauge `δ = Σ w_e u_e` (each loading plate's `uy`, weight ±1/n for n plates) is
+//! prescribed. One plate: its equation is held at `u_e = δ / w_e`. Two plates (four-point
+//! bending, "two plates share one `f̂`, half each"): a spreader beam — the plates' mean
+//! deflection is prescribed and their difference is free, so that the plates carry equal forces
+//! as in the implicit model ([`Dynamics::spread`](super::Dynamics) integrates that difference).
+//! The load is the least-squares projection of the internal force less the dead load on the
+//! gauge equations onto the load pattern, `P = Σ_e (f_int,e − f_dead,e) f̂_e / Σ_e f̂_e²`: at
+//! equilibrium of the implicit problem `f_int = λ f̂ + f_dead` on those equations, so `P = λ`.
+//!
+//! Decision: the spreader instead of equal plate displacements (the first version). The
+//! implicit solver's dynamic jump relaxes explicitly from its own state, where the two plates of
+//! an asymmetrically cracked shear beam had moved by different amounts; forcing them to their
+//! mean put twice the load on the beam at the first cycle (Bažant–Kazemi d = 40.64 mm, seed 1,
+//! step 979: 11.1 kN against 5.8 kN) and the relaxation diverged.
 
 use crate::error::ModelError;
 use crate::model::Model;
@@ -25,6 +31,9 @@ pub struct Loading {
     fhat2: f64,
     /// Dead load on the prescribed equations, aligned with `fhat`.
     dead: Vec<f64>,
+    /// Two or more plates: `(equation, w_e)` of the spreader (the gauge's own weights); the
+    /// gauge `Σ w_e u_e` is prescribed and the rest of the plates' motion is free.
+    spreader: Option<Vec<(usize, f64)>>,
 }
 
 impl Loading {
@@ -61,6 +70,24 @@ impl Loading {
                 "explicit solver: the load pattern is zero on the deflection gauge".into(),
             ));
         }
+        // the spreader needs equal shares: f̂ proportional to the gauge weights
+        let spreader = if terms.len() > 1 {
+            let ratio = fhat[0].1 / terms[0].1;
+            let equal = terms
+                .iter()
+                .zip(&fhat)
+                .all(|(&(_, w), &(_, f))| (f - ratio * w).abs() <= 1e-12 * f.abs().max(w.abs()));
+            if !equal {
+                return Err(ModelError::Invalid(
+                    "explicit solver: the loading plates do not carry equal shares of the load \
+                     pattern along the deflection gauge; a spreader cannot load them"
+                        .into(),
+                ));
+            }
+            Some(terms.clone())
+        } else {
+            None
+        };
         let prescribed = terms.iter().map(|&(e, w)| (e, w / w2)).collect();
         let dead = terms
             .iter()
@@ -71,7 +98,13 @@ impl Loading {
             fhat,
             fhat2,
             dead,
+            spreader,
         })
+    }
+
+    /// The spreader's `(equation, w_e)` when the gauge has two or more plates.
+    pub fn spreader(&self) -> Option<&[(usize, f64)]> {
+        self.spreader.as_deref()
     }
 
     /// The prescribed equations.
@@ -79,10 +112,22 @@ impl Loading {
         self.prescribed.iter().map(|t| t.0).collect()
     }
 
-    /// Set the prescribed equations of `u` for the deflection `delta`.
+    /// Move the plates of `u` to the deflection `delta`: one plate is set to `u_e = δ c_e`; the
+    /// plates of a spreader are shifted together, `u_e += (δ − Σ w u) c_e`, keeping their
+    /// difference.
     pub fn apply(&self, delta: f64, u: &mut [f64]) {
-        for &(e, c) in &self.prescribed {
-            u[e] = delta * c;
+        match &self.spreader {
+            None => {
+                for &(e, c) in &self.prescribed {
+                    u[e] = delta * c;
+                }
+            }
+            Some(terms) => {
+                let gauge: f64 = terms.iter().map(|&(e, w)| w * u[e]).sum();
+                for &(e, c) in &self.prescribed {
+                    u[e] += (delta - gauge) * c;
+                }
+            }
         }
     }
 

@@ -339,7 +339,7 @@ pub fn run_with_report(
         _ => None,
     };
 
-    let mut dynamics = Dynamics::new(model, &loading.equations());
+    let mut dynamics = Dynamics::loaded(model, &loading);
     dynamics.f_ext.copy_from_slice(&model.dead_load);
     let mut f_base = vec![0.0; n];
     model.evaluate(&u_base, false, &mut f_base);

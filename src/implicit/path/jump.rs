@@ -145,13 +145,8 @@ impl State<'_> {
     ) -> Result<(usize, f64), String> {
         use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, Dynamics};
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
-        let mut dy = Dynamics::new(self.model, &loading.equations());
-        dy.u.copy_from_slice(&self.u);
-        let defl = self.model.deflection.value(&self.u);
-        loading.apply(defl + push, &mut dy.u);
-        dy.f_ext.copy_from_slice(&self.model.dead_load);
-        self.evaluate_current(false);
-        dy.set_masses(self.model, &MassScaling::default(), 1.0);
+        let mut dy = Dynamics::loaded(self.model, &loading);
+        let start = Start::take(self);
         let stop = relax::Stop {
             tolerance: JUMP_TOLERANCE,
             max_cycles,
@@ -167,13 +162,47 @@ impl State<'_> {
         // on AE8 to 0.4 mm: 540–640 cycles per jump instead of 6,000–50,000, and the energy the
         // damping takes 0.002 J instead of hundreds of mJ (local damping brakes in proportion to
         // the force, so it dissipates through every cycle of the slow approach to equilibrium).
-        let mut r = relax::relax(
-            self.model,
-            &mut dy,
-            &Damping::Adaptive,
-            Some(&loading),
-            &stop,
-        );
+        // masses from the secants (at least a tenth of the elastic stiffness); a relaxation that
+        // diverges is started again with the elastic masses, then with twice those (as the
+        // explicit solver's own dynamic increments): cracks that close during the jump bring
+        // their elastic stiffness back at once
+        let masses = [
+            MassScaling::default(),
+            MassScaling {
+                stiffness_floor: 1.0,
+                ..MassScaling::default()
+            },
+            MassScaling {
+                stiffness_floor: 1.0,
+                mass_factor: 2.0,
+                ..MassScaling::default()
+            },
+        ];
+        let mut r = relax::Relaxed::default();
+        for (k, m) in masses.iter().enumerate() {
+            if k > 0 {
+                start.restore(self);
+            }
+            dy.u.copy_from_slice(&self.u);
+            let defl = self.model.deflection.value(&self.u);
+            loading.apply(defl + push, &mut dy.u);
+            dy.f_ext.copy_from_slice(&self.model.dead_load);
+            self.evaluate_current(false);
+            dy.set_masses(self.model, m, 1.0);
+            dy.rest();
+            let cycles = r.cycles;
+            r = relax::relax(
+                self.model,
+                &mut dy,
+                &Damping::Adaptive,
+                Some(&loading),
+                &stop,
+            );
+            r.cycles += cycles;
+            if !r.diverged {
+                break;
+            }
+        }
         if !r.converged && !r.diverged {
             // the adaptive damping can stall (seen once, AE8 with K = 5 at 0.22 mm: ratio 0.5
             // after 50,000 cycles): the motion goes on from where it is under local damping
