@@ -8,10 +8,10 @@ use crate::implicit::constraint::{Constraint, ControlKind};
 /// Unbalanced-force ratio (in F_ref) at which the dynamic relaxation of a jump stops; the
 /// secant iteration at the reached plate position removes the rest (1e-5 took four times the
 /// cycles on AE8, most of them in the slow tail of the damped relaxation).
-const JUMP_TOLERANCE: f64 = 1e-3;
+pub(super) const JUMP_TOLERANCE: f64 = 1e-3;
 
 /// A relaxation that stalls below this multiple of [`JUMP_TOLERANCE`] is completed statically
-/// (and the jump fails if that does not converge) instead of failing at once.
+/// (and stands as a loose step if that does not converge) instead of failing at once.
 const NEAR_MISS: f64 = 10.0;
 
 /// A relaxed state the static completion could not finish is relaxed on to
@@ -217,8 +217,8 @@ impl State<'_> {
             };
         }
         // a relaxation that stalled within NEAR_MISS of its tolerance is handed to the static
-        // completion, which must then converge (AE10 with K = 5, seed 2, at 36.7 kN: the
-        // relaxation ended at 1.66e-3 after 100,213 cycles and the run failed there)
+        // completion (AE10 with K = 5, seed 2, at 36.7 kN: the relaxation ended at 1.66e-3 after
+        // 100,213 cycles and the run failed there)
         let near = !r.converged && !r.diverged && r.ratio <= NEAR_MISS * JUMP_TOLERANCE;
         if (!r.converged && !near) || r.diverged {
             return Err(format!(
@@ -237,20 +237,14 @@ impl State<'_> {
                 self.factored_at = None;
                 Ok((r.cycles + c.iterations, c.residual))
             }
-            Err(e) if near => Err(format!(
-                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles and the \
-                 static completion at the plate position it reached did not converge ({})",
-                r.ratio,
-                r.cycles,
-                match e {
-                    super::StepFailure::NoConvergence(m) | super::StepFailure::Limits(m) => m,
-                    super::StepFailure::Fatal(f) => f.to_string(),
-                }
-            )),
             Err(_) => {
                 // the relaxed state stands, relaxed on to a tenth of the tolerance first: the
                 // next step removes what residual is left, and the energy balance of that step is
-                // off by the work of it (AE0 seed 1 at 5.2 kN: 3.6e-3 W from a state left at 1e-3)
+                // off by the work of it (AE0 seed 1 at 5.2 kN: 3.6e-3 W from a state left at 1e-3).
+                // A relaxation that stalled within NEAR_MISS of the tolerance stands too, as a
+                // loose step with its ratio recorded (Bažant–Kazemi d = 40.64 mm, seed 1, at
+                // 5.91 kN: 3.1e-3 after 112,778 cycles, where the static path had ended under every
+                // control and the run stopped at its running maximum)
                 let (du, dlam) = (dy.u.clone(), r.load);
                 let tight = relax::Stop {
                     tolerance: JUMP_TOLERANCE / TIGHTER,

@@ -727,7 +727,8 @@ pub fn run(
                             Converged {
                                 iterations: cycles,
                                 residual: ratio,
-                                loose: false,
+                                // a relaxed state that stands above the jump's tolerance
+                                loose: ratio > jump::JUMP_TOLERANCE,
                             },
                             ControlKind::LoadPoint,
                             push,
