@@ -12,7 +12,9 @@ use rcdem::validate::metrics::{
     cracking_load, ductility_ratio, load_at_deflection, max_deflection, peak, work_up_to,
 };
 use rcdem::validate::readback::ContactState;
-use rcdem::validate::shear::{crack_indicators, nominal_shear_mpa, principal_inclination, regions};
+use rcdem::validate::shear::{
+    crack_indicators, cracks, nominal_shear_mpa, principal_inclination, regions, CrackReading,
+};
 
 #[test]
 fn load_and_work_along_a_path_with_a_snap_back() {
@@ -108,14 +110,35 @@ fn a_diagonal_crack_in_a_shear_span_is_recognised() {
         .collect();
     contacts.extend((0..10).map(|k| c(182.88, 2.0 + 3.0 * k as f64, 0.01)));
     contacts.push(c(100.0, 20.0, 0.0)); // uncracked contact in the other span
-    let ind = crack_indicators(&contacts, &r, None).unwrap();
+    let reading = CrackReading {
+        y_above: None,
+        y_web: 0.0,
+        link: 7.2,
+    };
+    let ind = crack_indicators(&contacts, &r, &reading).unwrap();
     assert_eq!(ind.inclination_above_deg, None);
+    assert!((ind.main_crack_deg.unwrap() - 35.0).abs() < 1e-6);
     // a splitting crack along the bar (y = 3 mm) from the foot of the diagonal toward the
     // support tilts the principal axis of the span; above y = 4 mm the diagonal alone remains
     contacts.extend((1..=25).map(|k| c(230.0 - 1.0 * k as f64, 3.0, 0.05)));
-    let split = crack_indicators(&contacts, &r, Some(4.0)).unwrap();
+    let reading = CrackReading {
+        y_above: Some(4.0),
+        y_web: 4.0,
+        link: 7.2,
+    };
+    let split = crack_indicators(&contacts, &r, &reading).unwrap();
     assert!(split.inclination_deg.unwrap() < 30.0, "{split:?}");
     assert!((split.inclination_above_deg.unwrap() - 35.0).abs() < 1e-6);
+    assert!((split.main_crack_deg.unwrap() - 35.0).abs() < 1e-6);
+    // a second, narrower vertical crack in the web of the same span, 60 mm from the diagonal:
+    // the principal axis of both lies between them; the main crack is still the diagonal
+    contacts.extend((0..12).map(|k| c(300.0, 6.0 + 2.0 * k as f64, 0.04)));
+    let two = crack_indicators(&contacts, &r, &reading).unwrap();
+    assert!(two.inclination_above_deg.unwrap() < 20.0, "{two:?}");
+    assert!((two.main_crack_deg.unwrap() - 35.0).abs() < 1e-6, "{two:?}");
+    let b = two.main_crack_box.unwrap();
+    assert!(b[0] >= 230.0 - 1e-9 && b[1] < 262.0, "{b:?}");
+    assert!((two.main_crack_opening - 20.0 * 0.05).abs() < 1e-12);
     assert!(
         (ind.shear_share - 1.0 / 1.1).abs() < 1e-12,
         "{}",
@@ -123,6 +146,16 @@ fn a_diagonal_crack_in_a_shear_span_is_recognised() {
     );
     assert!((ind.inclination_deg.unwrap() - 35.0).abs() < 1e-6);
     assert_eq!((ind.damaged_shear, ind.damaged_moment), (21, 10));
+    // single linkage: two chains 10 apart with a link of 3 are two cracks, the wider first
+    let chain = |x0: f64, n: usize, w: f64| -> Vec<([f64; 2], f64)> {
+        (0..n).map(|k| ([x0, 2.0 * k as f64], w)).collect()
+    };
+    let mut pts = chain(0.0, 5, 1.0);
+    pts.extend(chain(10.0, 4, 2.0));
+    let found = cracks(&pts, 3.0);
+    assert_eq!(found.len(), 2);
+    assert_eq!((found[0].0.len(), found[0].1), (4, 8.0));
+    assert_eq!(cracks(&pts, 10.5).len(), 1);
     // v = (P/2)/(b d): 6.6 kN on 38.1 × 40.64 mm → 2.131 MPa
     assert!((nominal_shear_mpa(6.6, 38.1, 40.64) - 2.1313).abs() < 1e-3);
 }

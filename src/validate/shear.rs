@@ -8,9 +8,22 @@
 //! Crack indicators, from the final `vtk/contacts_*.vtu` of a run:
 //! * shear-span share: the crack opening summed over the contacts in the two shear spans
 //!   (between a support and the nearer load plate) over that summed over the whole span;
-//! * inclination: of the opening-weighted principal axis of the contacts of the more opened shear
-//!   span whose opening is at least [`OPENING_FLOOR`] of that span's largest one (0° horizontal,
-//!   90° vertical; a flexural crack is near 90°, a diagonal shear crack in between).
+//! * inclination of the main crack: the opened contacts of the more opened shear span (opening at
+//!   least [`OPENING_FLOOR`] of that span's largest one) in the web — above the bar by a quarter
+//!   of the effective depth — are joined into cracks (single linkage: two contacts closer than
+//!   [`LINK_FACTOR`] times the largest particle diameter belong to one crack); the crack with
+//!   the largest summed opening is the main one, and its inclination is that of its
+//!   opening-weighted principal axis (0° horizontal, 90° vertical; a flexural crack is near 90°,
+//!   a diagonal shear crack in between);
+//! * for information, the principal axis of all the span's opened contacts, and of those above
+//!   the bar.
+//!
+//! Decision: the main crack as a connected cluster in the web, not the principal axis of the
+//! whole span (the first version). On d = 40.64 mm, seed 1, the span held a diagonal crack
+//! (x 136–161 mm, y 21–39 mm, 37°), a vertical crack above the support and a splitting crack
+//! along the bar 2.4 mm wide (y 15–18 mm, from the diagonal's foot to the support); the
+//! principal axis of their union was 3° (4° above the bar's cover), a line between separate
+//! cracks.
 
 use super::calibration::peak_reached;
 use super::cases::{Case, CaseKind};
@@ -30,6 +43,63 @@ pub const MIN_SHEAR_SHARE: f64 = 0.5;
 pub const DIAGONAL_DEG: (f64, f64) = (20.0, 70.0);
 /// Contacts below this fraction of the largest opening of a span are left out of the fit.
 pub const OPENING_FLOOR: f64 = 0.1;
+/// Two opened contacts closer than this many largest particle diameters lie on one crack.
+pub const LINK_FACTOR: f64 = 1.5;
+/// The web starts this fraction of the effective depth above the bar axis.
+pub const WEB_ABOVE_BAR: f64 = 0.25;
+
+/// The cracks of `pts` `(position, opening)`: groups of points linked by distances of at most
+/// `link` (single linkage), each with its summed opening, the widest first.
+pub fn cracks(pts: &[([f64; 2], f64)], link: f64) -> Vec<(Vec<([f64; 2], f64)>, f64)> {
+    let n = pts.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for i in 0..n {
+        for j in 0..i {
+            let (dx, dy) = (pts[i].0[0] - pts[j].0[0], pts[i].0[1] - pts[j].0[1]);
+            if dx * dx + dy * dy <= link * link {
+                let (a, b) = (root(&mut parent, i), root(&mut parent, j));
+                if a != b {
+                    parent[a.max(b)] = a.min(b);
+                }
+            }
+        }
+    }
+    let mut groups: Vec<(usize, Vec<([f64; 2], f64)>)> = Vec::new();
+    for (i, &p) in pts.iter().enumerate() {
+        let r = root(&mut parent, i);
+        match groups.iter_mut().find(|g| g.0 == r) {
+            Some(g) => g.1.push(p),
+            None => groups.push((r, vec![p])),
+        }
+    }
+    let mut out: Vec<(Vec<([f64; 2], f64)>, f64)> = groups
+        .into_iter()
+        .map(|(_, g)| {
+            let w = g.iter().map(|p| p.1).sum();
+            (g, w)
+        })
+        .collect();
+    out.sort_by(|a, b| b.1.total_cmp(&a.1));
+    out
+}
+
+/// Where the cracks of a span are read: the web's lower edge (mm) and the link distance (mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrackReading {
+    /// The bar level and one filler diameter (for the "above the bar" axis).
+    pub y_above: Option<f64>,
+    /// The web: above the bar axis by [`WEB_ABOVE_BAR`] of the effective depth.
+    pub y_web: f64,
+    /// [`LINK_FACTOR`] times the largest particle diameter.
+    pub link: f64,
+}
 
 /// The x ranges `[left shear span, constant-moment region, right shear span]` of a four-point
 /// beam of length `l`, support span `s` and load spacing `a`, centred on `l/2`.
@@ -70,7 +140,12 @@ pub fn principal_inclination(pts: &[([f64; 2], f64)]) -> Option<f64> {
 pub struct CrackIndicators {
     /// Crack opening in the shear spans over that in the whole span.
     pub shear_share: f64,
-    /// Inclination of the main crack of the more opened shear span (degrees).
+    /// Inclination of the main crack in the web of the more opened shear span (degrees).
+    pub main_crack_deg: Option<f64>,
+    /// The main crack's extent `[x_min, x_max, y_min, y_max]` (mm) and summed opening (mm).
+    pub main_crack_box: Option<[f64; 4]>,
+    pub main_crack_opening: f64,
+    /// Principal axis of all the opened contacts of the more opened shear span (degrees).
     pub inclination_deg: Option<f64>,
     /// The same over the contacts above `y_above` only (the bar level and one filler diameter
     /// when given): without the splitting crack that runs along the bar from a diagonal crack to
@@ -85,8 +160,9 @@ pub struct CrackIndicators {
 pub fn crack_indicators(
     contacts: &[ContactState],
     r: &[(f64, f64); 3],
-    y_above: Option<f64>,
+    reading: &CrackReading,
 ) -> Option<CrackIndicators> {
+    let y_above = reading.y_above;
     let inside = |c: &ContactState, k: usize| (r[k].0..r[k].1).contains(&c.x[0]);
     let sum = |k: usize| {
         contacts
@@ -121,7 +197,34 @@ pub fn crack_indicators(
         Some(y) => pts.iter().copied().filter(|p| p.0[1] > y).collect(),
         None => Vec::new(),
     };
+    let web: Vec<([f64; 2], f64)> = pts
+        .iter()
+        .copied()
+        .filter(|p| p.0[1] > reading.y_web)
+        .collect();
+    let main = cracks(&web, reading.link).into_iter().next();
+    let main_box = main.as_ref().map(|(g, _)| {
+        g.iter().fold(
+            [
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            ],
+            |b, p| {
+                [
+                    b[0].min(p.0[0]),
+                    b[1].max(p.0[0]),
+                    b[2].min(p.0[1]),
+                    b[3].max(p.0[1]),
+                ]
+            },
+        )
+    });
     Some(CrackIndicators {
+        main_crack_deg: main.as_ref().and_then(|(g, _)| principal_inclination(g)),
+        main_crack_box: main_box,
+        main_crack_opening: main.as_ref().map(|m| m.1).unwrap_or(0.0),
         shear_share: (left + right) / total,
         inclination_deg: principal_inclination(&pts),
         inclination_above_deg: principal_inclination(&above),
@@ -131,7 +234,7 @@ pub fn crack_indicators(
 }
 
 /// Crack indicators of a run's final state, or why there are none.
-pub fn run_indicators(run: &SeedRun) -> Result<CrackIndicators, String> {
+pub fn run_indicators(run: &SeedRun, d_mm: f64) -> Result<CrackIndicators, String> {
     let s = run.scenario.as_ref().ok_or_else(|| run.status())?;
     if !peak_reached(run) {
         return Err(format!(
@@ -145,17 +248,29 @@ pub fn run_indicators(run: &SeedRun) -> Result<CrackIndicators, String> {
     };
     let file = last_contacts_file(&run.dir.join("vtk")).map_err(|e| e.to_string())?;
     let contacts = read_contacts(&file).map_err(|e| e.to_string())?;
-    // the bar level plus one filler diameter: above it, the web where a diagonal crack runs
-    let y_above = s
+    // the bar level plus one filler diameter; the web above the bar axis by a quarter of d
+    let bar = s
         .reinforcement
         .iter()
-        .map(|b| b.y_mm + b.diameter_mm / 2.0)
-        .reduce(f64::max)
-        .map(|y| y + s.packing.filler_diameter_mm);
+        .map(|b| (b.y_mm, b.y_mm + b.diameter_mm / 2.0))
+        .reduce(|a, b| (a.0.max(b.0), a.1.max(b.1)));
+    let y_above = bar.map(|(_, top)| top + s.packing.filler_diameter_mm);
+    let y_web = bar.map(|(axis, _)| axis).unwrap_or(0.0) + WEB_ABOVE_BAR * d_mm;
+    let largest = s
+        .packing
+        .aggregate
+        .iter()
+        .map(|a| a.max_diameter_mm)
+        .fold(s.packing.filler_diameter_mm, f64::max);
+    let reading = CrackReading {
+        y_above,
+        y_web,
+        link: LINK_FACTOR * largest,
+    };
     crack_indicators(
         &contacts,
         &regions(s.specimen.length_mm, span, spacing),
-        y_above,
+        &reading,
     )
     .ok_or_else(|| "no open crack in the span".to_string())
 }
@@ -238,8 +353,10 @@ pub fn case_checks(
             .with_commands(commands.clone()),
         );
     }
-    let ind: Vec<(u64, Result<CrackIndicators, String>)> =
-        runs.iter().map(|r| (r.seed, run_indicators(r))).collect();
+    let ind: Vec<(u64, Result<CrackIndicators, String>)> = runs
+        .iter()
+        .map(|r| (r.seed, run_indicators(r, d_mm)))
+        .collect();
     let share: Vec<(u64, Result<f64, String>)> = ind
         .iter()
         .map(|(s, i)| (*s, i.as_ref().map(|i| i.shear_share).map_err(Clone::clone)))
@@ -275,32 +392,41 @@ pub fn case_checks(
         .iter()
         .map(|(s, i)| {
             let a = i.as_ref().map_err(Clone::clone).and_then(|i| {
-                i.inclination_deg
-                    .ok_or_else(|| "too few open contacts".to_string())
+                i.main_crack_deg
+                    .ok_or_else(|| "too few open contacts in the web".to_string())
             });
             (*s, a)
         })
         .collect();
     let (m, mut d) = aggregate(&angle, "°", 1);
-    let above: Vec<String> = ind
+    let seen: Vec<String> = ind
         .iter()
         .filter_map(|(s, i)| {
-            let a = i.as_ref().ok()?.inclination_above_deg?;
-            Some(format!("seed {s}: {a:.1}°"))
+            let i = i.as_ref().ok()?;
+            let b = i.main_crack_box?;
+            let axis = |a: Option<f64>| a.map(|a| format!("{a:.1}°")).unwrap_or("—".into());
+            Some(format!(
+                "seed {s}: main crack x {:.0}–{:.0} mm, y {:.0}–{:.0} mm, summed opening {:.2} mm; \
+                 principal axis of all the span's opened contacts {}, of those above the bar {}",
+                b[0],
+                b[1],
+                b[2],
+                b[3],
+                i.main_crack_opening,
+                axis(i.inclination_deg),
+                axis(i.inclination_above_deg)
+            ))
         })
         .collect();
-    if !above.is_empty() {
-        d.push_str(&format!(
-            "; above the bar (without a splitting crack along it): {}",
-            above.join(", ")
-        ));
+    if !seen.is_empty() {
+        d.push_str(&format!("; {}", seen.join("; ")));
     }
     let c = Check::new(
         SECTION,
         &format!("{name}: inclination of the main shear-span crack"),
         "°",
         Target::Between(DIAGONAL_DEG.0, DIAGONAL_DEG.1),
-        "§3.2: diagonal (en échelon) crack from the load plate to the support (band ours)",
+        "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: the widest connected crack in the web, above the bar by d/4)",
         m,
     )
     .with_detail(d)
@@ -316,11 +442,10 @@ fn why_crack(c: &Check) -> Option<Why> {
         Verdict::NoData(r) => Some(Why::new(c, &format!("No final crack pattern to read: {r}."))),
         Verdict::Miss => Some(Why::new(
             c,
-            "The opened contacts of the shear span do not line up at a diagonal's inclination: the failure was \
-             flexural (cracks in the constant-moment region), the run ended before the diagonal crack opened, or a \
-             splitting crack along the bar (from the diagonal crack toward the support) pulls the principal axis \
-             toward the horizontal — the detail gives the inclination above the bar, and the report's crack picture \
-             shows which.",
+            "The widest crack in the web of the more opened shear span is not inclined like a diagonal: the failure \
+             was flexural (a vertical crack), the run ended before the diagonal crack opened, or the diagonal crack \
+             runs flat into a splitting crack along the bar — the detail gives the main crack's extent, and the \
+             report's crack picture shows which.",
         )),
         _ => None,
     }
