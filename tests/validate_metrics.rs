@@ -154,7 +154,7 @@ fn a_diagonal_crack_in_a_shear_span_is_recognised() {
     pts.extend(chain(10.0, 4, 2.0));
     let found = cracks(&pts, 3.0);
     assert_eq!(found.len(), 2);
-    assert_eq!((found[0].0.len(), found[0].1), (4, 8.0));
+    assert_eq!((found[0].points.len(), found[0].opening), (4, 8.0));
     assert_eq!(cracks(&pts, 10.5).len(), 1);
     // v = (P/2)/(b d): 6.6 kN on 38.1 × 40.64 mm → 2.131 MPa
     assert!((nominal_shear_mpa(6.6, 38.1, 40.64) - 2.1313).abs() < 1e-3);

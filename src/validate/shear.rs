@@ -48,9 +48,19 @@ pub const LINK_FACTOR: f64 = 1.5;
 /// The web starts this fraction of the effective depth above the bar axis.
 pub const WEB_ABOVE_BAR: f64 = 0.25;
 
-/// The cracks of `pts` `(position, opening)`: groups of points linked by distances of at most
-/// `link` (single linkage), each with its summed opening, the widest first.
-pub fn cracks(pts: &[([f64; 2], f64)], link: f64) -> Vec<(Vec<([f64; 2], f64)>, f64)> {
+/// An opened contact: position (mm) and opening (mm).
+pub type Opened = ([f64; 2], f64);
+
+/// A crack: its opened contacts and their summed opening (mm).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Crack {
+    pub points: Vec<Opened>,
+    pub opening: f64,
+}
+
+/// The cracks of `pts`: groups of points linked by distances of at most `link` (single
+/// linkage), the widest (largest summed opening) first.
+pub fn cracks(pts: &[Opened], link: f64) -> Vec<Crack> {
     let n = pts.len();
     let mut parent: Vec<usize> = (0..n).collect();
     fn root(parent: &mut [usize], mut i: usize) -> usize {
@@ -71,22 +81,25 @@ pub fn cracks(pts: &[([f64; 2], f64)], link: f64) -> Vec<(Vec<([f64; 2], f64)>, 
             }
         }
     }
-    let mut groups: Vec<(usize, Vec<([f64; 2], f64)>)> = Vec::new();
+    let mut roots: Vec<usize> = Vec::new();
+    let mut out: Vec<Crack> = Vec::new();
     for (i, &p) in pts.iter().enumerate() {
         let r = root(&mut parent, i);
-        match groups.iter_mut().find(|g| g.0 == r) {
-            Some(g) => g.1.push(p),
-            None => groups.push((r, vec![p])),
+        match roots.iter().position(|&g| g == r) {
+            Some(k) => {
+                out[k].points.push(p);
+                out[k].opening += p.1;
+            }
+            None => {
+                roots.push(r);
+                out.push(Crack {
+                    points: vec![p],
+                    opening: p.1,
+                });
+            }
         }
     }
-    let mut out: Vec<(Vec<([f64; 2], f64)>, f64)> = groups
-        .into_iter()
-        .map(|(_, g)| {
-            let w = g.iter().map(|p| p.1).sum();
-            (g, w)
-        })
-        .collect();
-    out.sort_by(|a, b| b.1.total_cmp(&a.1));
+    out.sort_by(|a, b| b.opening.total_cmp(&a.opening));
     out
 }
 
@@ -203,8 +216,8 @@ pub fn crack_indicators(
         .filter(|p| p.0[1] > reading.y_web)
         .collect();
     let main = cracks(&web, reading.link).into_iter().next();
-    let main_box = main.as_ref().map(|(g, _)| {
-        g.iter().fold(
+    let main_box = main.as_ref().map(|c| {
+        c.points.iter().fold(
             [
                 f64::INFINITY,
                 f64::NEG_INFINITY,
@@ -222,9 +235,9 @@ pub fn crack_indicators(
         )
     });
     Some(CrackIndicators {
-        main_crack_deg: main.as_ref().and_then(|(g, _)| principal_inclination(g)),
+        main_crack_deg: main.as_ref().and_then(|c| principal_inclination(&c.points)),
         main_crack_box: main_box,
-        main_crack_opening: main.as_ref().map(|m| m.1).unwrap_or(0.0),
+        main_crack_opening: main.as_ref().map(|c| c.opening).unwrap_or(0.0),
         shear_share: (left + right) / total,
         inclination_deg: principal_inclination(&pts),
         inclination_above_deg: principal_inclination(&above),
