@@ -55,6 +55,9 @@ pub struct Stop {
 /// over the interactions, against this many passes of the cycle itself).
 pub const LIMIT_CHECK_CYCLES: usize = 250;
 
+/// Cycles between two looks at a requested stop ([`crate::interrupt`]).
+const INTERRUPT_CHECK_CYCLES: usize = 256;
+
 /// How a relaxation ended.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Relaxed {
@@ -206,6 +209,11 @@ pub fn relax(
             break;
         }
         if cycle == stop.max_cycles {
+            break;
+        }
+        // a stop requested by the user (SIGINT/SIGTERM) ends a long relaxation within a
+        // fraction of a second; the caller sees an unconverged relaxation and ends the run
+        if cycle % INTERRUPT_CHECK_CYCLES == 0 && crate::interrupt::requested() {
             break;
         }
         let t = Instant::now();

@@ -125,8 +125,12 @@ impl State<'_> {
                     eprintln!("jump {step}: {e}; relaxed explicitly without a cycle limit");
                 }
                 start.restore(self);
-                self.relax_explicitly(step, push, peak, MAX_CYCLES)
-                    .map_err(|e2| format!("{e2} (the preconditioned relaxation: {e})"))
+                let last = self.relax_explicitly(step, push, peak, MAX_CYCLES);
+                if last.is_err() {
+                    // the run ends at the start of the jump: its histories as they were
+                    start.restore(self);
+                }
+                last.map_err(|e2| format!("{e2} (the preconditioned relaxation: {e})"))
             }
             Err(e) => {
                 start.restore(self);

@@ -738,6 +738,12 @@ pub fn run(
                         st.model.rollback();
                         st.u.copy_from_slice(&u0);
                         st.lam = lam0;
+                        if crate::interrupt::requested() {
+                            // the user stopped the run during the jump: it ends at the last
+                            // converged step, not as a failure
+                            stop_reason = crate::interrupt::STOP_REASON.to_string();
+                            break 'steps;
+                        }
                         let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
                         let why = format!("{last_reason}; dynamic jump failed: {reason}");
                         failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));

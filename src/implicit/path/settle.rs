@@ -132,6 +132,9 @@ impl State<'_> {
             if it == MAX_CYCLES {
                 break;
             }
+            if crate::interrupt::requested() {
+                return Err("interrupted".to_string());
+            }
             growing = if res > last_res { growing + 1 } else { 0 };
             last_res = res;
             if since_factor >= REFACTOR_CYCLES || growing >= 3 {
