@@ -11,10 +11,11 @@
 //! no branches on the DOF kind.
 //!
 //! The plates of a spreader (four-point bending, [`super::loading`]) are held in that loop too and
-//! moved after it by their own update: each plate's velocity by its own mass and the same damping,
-//! then projected (in the metric of the masses) onto the motions that keep the gauge
-//! `Σ w_e u_e`: `v ← v − M⁻¹ w μ`, `μ = wᵀv / wᵀM⁻¹w` — the equal plate forces' multiplier,
-//! whose work on those motions is zero.
+//! moved after it by their own update: each plate's acceleration `a = F/m` is projected (in the
+//! metric of the masses) onto the motions that keep the gauge `Σ w_e u_e`, `a ← a − M⁻¹ w μ`,
+//! `μ = wᵀa / wᵀM⁻¹w` (the equal plate forces' multiplier, whose work on those motions is zero),
+//! the cycle's damping acts on it, and the velocity is projected the same way again (the local
+//! damping is not linear).
 
 use super::damping::{self, Damping, DampingSign};
 use super::masses::{dof_masses, MassScaling};
