@@ -6,7 +6,7 @@
 //! prescribed. One plate: its equation is held at `u_e = δ / w_e`. Two plates (four-point
 //! bending, "two plates share one `f̂`, half each"): a spreader beam — the plates' mean
 //! deflection is prescribed and their difference is free, so that the plates carry equal forces
-//! as in the implicit model ([`Dynamics::loaded`](super::Dynamics::loaded) integrates that difference).
+//! as in the implicit model ([`super::Dynamics::loaded`] integrates that difference).
 //! The load is the least-squares projection of the internal force less the dead load on the
 //! gauge equations onto the load pattern, `P = Σ_e (f_int,e − f_dead,e) f̂_e / Σ_e f̂_e²`: at
 //! equilibrium of the implicit problem `f_int = λ f̂ + f_dead` on those equations, so `P = λ`.
