@@ -250,6 +250,8 @@ impl State<'_> {
                 // 5.91 kN: 3.1e-3 after 112,778 cycles, where the static path had ended under every
                 // control and the run stopped at its running maximum)
                 let (du, dlam) = (dy.u.clone(), r.load);
+                // the histories of the relaxed state: the relaxation on commits as it goes
+                let relaxed = Start::take(self);
                 let tight = relax::Stop {
                     tolerance: JUMP_TOLERANCE / TIGHTER,
                     ..stop
@@ -269,6 +271,20 @@ impl State<'_> {
                     self.factored_at = None;
                     return Ok((cycles, more.ratio));
                 }
+                if !more.diverged && more.ratio < r.ratio {
+                    // it did not reach the tighter tolerance but moved on (a crack still running):
+                    // its end state stands, with the histories it committed
+                    self.u.copy_from_slice(&dy.u);
+                    self.lam = more.load;
+                    self.evaluate_current(false);
+                    self.factored_at = None;
+                    return Ok((cycles, more.ratio));
+                }
+                // the relaxed state stands with its own histories: the damage that the relaxation
+                // on committed must be undone with it (else the state's stored energy and the
+                // dissipation of a later one add up to more than the work: Bažant–Kazemi
+                // d = 40.64 mm seed 1, jump 673, the damping's share of the balance −0.137 J)
+                relaxed.restore(self);
                 self.u.copy_from_slice(&du);
                 self.lam = dlam;
                 self.evaluate_current(false);
