@@ -45,20 +45,31 @@ impl Start {
         }
     }
 
-    fn restore(&self, st: &mut State<'_>) {
+    /// The committed histories of the start, the trial state rolled back to them.
+    fn restore_histories(&self, st: &mut State<'_>) {
         for (i, &(h, stored)) in st.model.interactions.iter_mut().zip(&self.committed) {
             i.committed = h;
             i.committed_stored = stored;
         }
         st.model.rollback();
-        st.u.copy_from_slice(&self.u);
-        st.lam = self.lam;
-        st.evaluate_current(false);
-        st.factored_at = None;
+    }
+
+    fn restore(&self, st: &mut State<'_>) {
+        self.restore_histories(st);
+        st.stand_at(&self.u, self.lam);
     }
 }
 
 impl State<'_> {
+    /// The iterate `(u, λ)` becomes the current state, evaluated from the committed histories
+    /// (the next solve refactors).
+    fn stand_at(&mut self, u: &[f64], lam: f64) {
+        self.u.copy_from_slice(u);
+        self.lam = lam;
+        self.evaluate_current(false);
+        self.factored_at = None;
+    }
+
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
     /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
     /// committed whenever a damage has grown by 0.05, to the next static equilibrium, which the
@@ -230,10 +241,7 @@ impl State<'_> {
                 r.ratio, r.cycles
             ));
         }
-        self.u.copy_from_slice(&dy.u);
-        self.lam = r.load;
-        self.evaluate_current(false);
-        self.factored_at = None;
+        self.stand_at(&dy.u, r.load);
         let (u_j, lam_j) = (self.u.clone(), self.lam);
         let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
         match self.try_step(step, &hold, 0.0, &u_j, lam_j, false) {
@@ -264,31 +272,18 @@ impl State<'_> {
                     &tight,
                 );
                 let cycles = r.cycles + more.cycles;
-                if more.converged && !more.diverged {
-                    self.u.copy_from_slice(&dy.u);
-                    self.lam = more.load;
-                    self.evaluate_current(false);
-                    self.factored_at = None;
-                    return Ok((cycles, more.ratio));
-                }
-                if !more.diverged && more.ratio < r.ratio {
-                    // it did not reach the tighter tolerance but moved on (a crack still running):
-                    // its end state stands, with the histories it committed
-                    self.u.copy_from_slice(&dy.u);
-                    self.lam = more.load;
-                    self.evaluate_current(false);
-                    self.factored_at = None;
+                if !more.diverged && (more.converged || more.ratio < r.ratio) {
+                    // converged, or moved on without reaching the tighter tolerance (a crack
+                    // still running): its end state stands, with the histories it committed
+                    self.stand_at(&dy.u, more.load);
                     return Ok((cycles, more.ratio));
                 }
                 // the relaxed state stands with its own histories: the damage that the relaxation
                 // on committed must be undone with it (else the state's stored energy and the
                 // dissipation of a later one add up to more than the work: Bažant–Kazemi
                 // d = 40.64 mm seed 1, jump 673, the damping's share of the balance −0.137 J)
-                relaxed.restore(self);
-                self.u.copy_from_slice(&du);
-                self.lam = dlam;
-                self.evaluate_current(false);
-                self.factored_at = None;
+                relaxed.restore_histories(self);
+                self.stand_at(&du, dlam);
                 Ok((cycles, r.ratio))
             }
         }
