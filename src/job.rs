@@ -192,6 +192,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         lock_rescues: outcome.timings.lock_rescues,
         held_bonds: outcome.timings.held_bonds,
         settled_jumps: outcome.timings.settled_jumps,
+        completed_stalls: outcome.timings.completed_stalls,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

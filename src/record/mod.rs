@@ -119,6 +119,9 @@ pub struct Summary {
     /// Dynamic jumps done by the preconditioned relaxation, after the explicit relaxation took
     /// more than its cycle limit (implicit).
     pub settled_jumps: usize,
+    /// Dynamic jumps whose explicit relaxation ended short of its tolerance and whose static
+    /// completion converged (implicit).
+    pub completed_stalls: usize,
 }
 
 impl Summary {

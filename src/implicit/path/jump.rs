@@ -8,20 +8,37 @@ use crate::implicit::constraint::{Constraint, ControlKind};
 /// Unbalanced-force ratio (in F_ref) at which the dynamic relaxation of a jump stops; the
 /// secant iteration at the reached plate position removes the rest (1e-5 took four times the
 /// cycles on AE8, most of them in the slow tail of the damped relaxation).
-pub(super) const JUMP_TOLERANCE: f64 = 1e-3;
+pub const JUMP_TOLERANCE: f64 = 1e-3;
 
-/// A relaxation that stalls below this multiple of [`JUMP_TOLERANCE`] is completed statically
-/// (and stands as a loose step if that does not converge) instead of failing at once.
-const NEAR_MISS: f64 = 10.0;
+/// The limits of a jump's explicit relaxation ([`super::Settings::jump`]); the defaults are the
+/// production values, a test may tighten them to reach the branches a large model reaches.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JumpLimits {
+    /// Unbalanced-force ratio at which the relaxation stops ([`JUMP_TOLERANCE`]).
+    pub tolerance: f64,
+    /// A relaxation that stalls below this multiple of the tolerance stands as a loose step
+    /// when its static completion does not converge (10).
+    pub near_miss: f64,
+    /// A relaxed state the static completion could not finish is relaxed on to
+    /// `tolerance / tighter` before it stands (10).
+    pub tighter: f64,
+    /// Cycle cap of one stage of the explicit relaxation (400,000).
+    pub max_cycles: usize,
+    /// Cycles without a 1 % better ratio after which the relaxation has stalled (50,000).
+    pub stall_cycles: usize,
+}
 
-/// A relaxed state the static completion could not finish is relaxed on to
-/// `JUMP_TOLERANCE / TIGHTER` before it stands.
-const TIGHTER: f64 = 10.0;
-
-/// Cycle cap of one stage of an explicit relaxation, and the cycles without progress after
-/// which it has stalled.
-const MAX_CYCLES: usize = 400_000;
-const STALL_CYCLES: usize = 50_000;
+impl Default for JumpLimits {
+    fn default() -> Self {
+        JumpLimits {
+            tolerance: JUMP_TOLERANCE,
+            near_miss: 10.0,
+            tighter: 10.0,
+            max_cycles: 400_000,
+            stall_cycles: 50_000,
+        }
+    }
+}
 
 /// The state a jump starts from: the committed histories (the relaxations commit as they go)
 /// and the iterate.
@@ -98,8 +115,9 @@ impl State<'_> {
             self.s.jump_cycles
         };
         let start = Start::take(self);
+        let max_cycles = self.s.jump.max_cycles;
         let explicit = if budget > 0 {
-            self.relax_explicitly(step, push, peak, budget.min(MAX_CYCLES))
+            self.relax_explicitly(step, push, peak, budget.min(max_cycles))
         } else {
             Err("no explicit relaxation".to_string())
         };
@@ -129,14 +147,14 @@ impl State<'_> {
                     eprintln!("jump {step}: settled in {} cycles ({slow})", c.iterations);
                 }
                 self.factored_at = None;
-                Ok((budget.min(MAX_CYCLES) + c.iterations, c.residual))
+                Ok((budget.min(max_cycles) + c.iterations, c.residual))
             }
-            Err(e) if budget < MAX_CYCLES => {
+            Err(e) if budget < max_cycles => {
                 if trace {
                     eprintln!("jump {step}: {e}; relaxed explicitly without a cycle limit");
                 }
                 start.restore(self);
-                let last = self.relax_explicitly(step, push, peak, MAX_CYCLES);
+                let last = self.relax_explicitly(step, push, peak, max_cycles);
                 if last.is_err() {
                     // the run ends at the start of the jump: its histories as they were
                     start.restore(self);
@@ -150,7 +168,8 @@ impl State<'_> {
         }
     }
 
-    /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage.
+    /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage; with
+    /// [`JumpLimits::max_cycles`] it is the jump's last resort.
     fn relax_explicitly(
         &mut self,
         step: usize,
@@ -162,15 +181,16 @@ impl State<'_> {
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
         let mut dy = Dynamics::loaded(self.model, &loading);
         let start = Start::take(self);
+        let limits = self.s.jump;
         let stop = relax::Stop {
-            tolerance: JUMP_TOLERANCE,
+            tolerance: limits.tolerance,
             max_cycles,
             peak,
             force_scale: self.f_scale,
             moment_arm: self.model.mean_radius,
             divergence: 1e6,
             sub_commit: Some(0.05),
-            stall_cycles: STALL_CYCLES.min(max_cycles),
+            stall_cycles: limits.stall_cycles.min(max_cycles),
             abort_on_limits: None,
         };
         // Decision: Underwood's adaptive viscous damping, not Cundall's local damping. Measured
@@ -231,11 +251,24 @@ impl State<'_> {
                 ..more
             };
         }
-        // a relaxation that stalled within NEAR_MISS of its tolerance is handed to the static
+        if crate::interrupt::requested() && !r.converged {
+            return Err("the relaxation was interrupted".to_string());
+        }
+        if r.diverged {
+            return Err(format!(
+                "the relaxation diverged (unbalanced-force ratio {:.2e} after {} cycles)",
+                r.ratio, r.cycles
+            ));
+        }
+        // a relaxation that stalled within `near_miss` of its tolerance is handed to the static
         // completion (AE10 with K = 5, seed 2, at 36.7 kN: the relaxation ended at 1.66e-3 after
-        // 100,213 cycles and the run failed there)
-        let near = !r.converged && !r.diverged && r.ratio <= NEAR_MISS * JUMP_TOLERANCE;
-        if (!r.converged && !near) || r.diverged {
+        // 100,213 cycles and the run failed there), and may stand without it. A relaxation that
+        // ended further off is handed to it too when it was the jump's last resort (the run would
+        // end here; Bažant–Kazemi d = 40.64 mm seed 2 at its running maximum: 2.1e-2 after
+        // 100,075 cycles) — the state then stands only in static equilibrium. Earlier, such a
+        // relaxation gives way to the preconditioned one, as it always has.
+        let near = r.converged || r.ratio <= limits.near_miss * limits.tolerance;
+        if !near && max_cycles < limits.max_cycles {
             return Err(format!(
                 "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
                 r.ratio, r.cycles
@@ -247,13 +280,29 @@ impl State<'_> {
         match self.try_step(step, &hold, 0.0, &u_j, lam_j, false) {
             Ok(c) => {
                 self.factored_at = None;
+                if !r.converged {
+                    self.timings.completed_stalls += 1;
+                    if std::env::var_os("RCDEM_TRACE").is_some() {
+                        eprintln!(
+                            "jump {step}: completed statically from a relaxation at {:.2e}",
+                            r.ratio
+                        );
+                    }
+                }
                 Ok((r.cycles + c.iterations, c.residual))
             }
+            Err(e) if !near => Err(format!(
+                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles, \
+                 and its static completion failed: {}",
+                r.ratio,
+                r.cycles,
+                e.describe()
+            )),
             Err(_) => {
                 // the relaxed state stands, relaxed on to a tenth of the tolerance first: the
                 // next step removes what residual is left, and the energy balance of that step is
                 // off by the work of it (AE0 seed 1 at 5.2 kN: 3.6e-3 W from a state left at 1e-3).
-                // A relaxation that stalled within NEAR_MISS of the tolerance stands too, as a
+                // A relaxation that stalled within `near_miss` of the tolerance stands too, as a
                 // loose step with its ratio recorded (Bažant–Kazemi d = 40.64 mm, seed 1, at
                 // 5.91 kN: 3.1e-3 after 112,778 cycles, where the static path had ended under every
                 // control and the run stopped at its running maximum)
@@ -261,7 +310,7 @@ impl State<'_> {
                 // the histories of the relaxed state: the relaxation on commits as it goes
                 let relaxed = Start::take(self);
                 let tight = relax::Stop {
-                    tolerance: JUMP_TOLERANCE / TIGHTER,
+                    tolerance: limits.tolerance / limits.tighter,
                     ..stop
                 };
                 let more = relax::relax(
@@ -276,6 +325,12 @@ impl State<'_> {
                     // converged, or moved on without reaching the tighter tolerance (a crack
                     // still running): its end state stands, with the histories it committed
                     self.stand_at(&dy.u, more.load);
+                    if std::env::var_os("RCDEM_TRACE").is_some() {
+                        eprintln!(
+                            "jump {step}: stands at the end of its relaxation on (ratio {:.2e})",
+                            more.ratio
+                        );
+                    }
                     return Ok((cycles, more.ratio));
                 }
                 // the relaxed state stands with its own histories: the damage that the relaxation
@@ -284,6 +339,12 @@ impl State<'_> {
                 // d = 40.64 mm seed 1, jump 673, the damping's share of the balance −0.137 J)
                 relaxed.restore_histories(self);
                 self.stand_at(&du, dlam);
+                if std::env::var_os("RCDEM_TRACE").is_some() {
+                    eprintln!(
+                        "jump {step}: stands at its relaxed state (ratio {:.2e}; relaxed on: {:.2e})",
+                        r.ratio, more.ratio
+                    );
+                }
                 Ok((cycles, r.ratio))
             }
         }

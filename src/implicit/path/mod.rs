@@ -20,6 +20,8 @@ mod jump;
 mod limits;
 mod settle;
 
+pub use jump::{JumpLimits, JUMP_TOLERANCE};
+
 /// Solver settings (defaults documented on [`crate::scenario::SolverParams`]).
 #[derive(Debug, Clone)]
 pub struct Settings {
@@ -62,6 +64,8 @@ pub struct Settings {
     /// is done again from its start by the preconditioned relaxation (`settle.rs`); 0 = that one
     /// at once.
     pub jump_cycles: usize,
+    /// Limits of the jump's explicit relaxation.
+    pub jump: JumpLimits,
     /// Newton with the consistent tangent of the loading contacts as a Woodbury correction of
     /// the secant factor (`tangent`); off = secant modified Newton.
     pub consistent_tangent: bool,
@@ -96,6 +100,7 @@ impl Default for Settings {
             fallback_steps: 5,
             snap_through: true,
             jump_cycles: JUMP_CYCLES,
+            jump: JumpLimits::default(),
             consistent_tangent: false,
             hold_flicker: true,
             par: Par::Seq,
@@ -186,6 +191,9 @@ pub struct Timings {
     pub held_bonds: usize,
     /// Dynamic jumps done by the preconditioned relaxation (`settle.rs`).
     pub settled_jumps: usize,
+    /// Jumps whose explicit relaxation ended short of its tolerance (stalled or at its cycle
+    /// cap) and whose static completion converged.
+    pub completed_stalls: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -220,6 +228,16 @@ enum StepFailure {
     NoConvergence(String),
     Limits(String),
     Fatal(SolverError),
+}
+
+impl StepFailure {
+    /// What went wrong, in words.
+    fn describe(&self) -> String {
+        match self {
+            StepFailure::NoConvergence(m) | StepFailure::Limits(m) => m.clone(),
+            StepFailure::Fatal(e) => e.to_string(),
+        }
+    }
 }
 
 /// A converged (not yet committed) step.
@@ -728,7 +746,7 @@ pub fn run(
                                 iterations: cycles,
                                 residual: ratio,
                                 // a relaxed state that stands above the jump's tolerance
-                                loose: ratio > jump::JUMP_TOLERANCE,
+                                loose: ratio > settings.jump.tolerance,
                             },
                             ControlKind::LoadPoint,
                             push,

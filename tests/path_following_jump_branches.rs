@@ -1,0 +1,106 @@
+//! The fallbacks of a dynamic jump whose explicit relaxation does not reach its tolerance
+//! (`jump.rs`), reached on the small notched beam by tight limits: the relaxation stalls after a
+//! few cycles, its static completion has too few iterations to converge, and the relaxed state
+//! stands as a loose step — after a relaxation on to a tenth of the tolerance, at its end state
+//! when that got further, else at the relaxed state with the relaxed state's own histories.
+//! Whatever stands, the energy the damping took can only grow (W − E − D is booked as damping
+//! at a jump: a standing state with another state's damage made it fall, Bažant–Kazemi
+//! d = 40.64 mm seed 1, jump 673, −0.137 J before 9bdc080).
+
+use rcdem::implicit::path::{JumpLimits, NoObserver};
+use rcdem::implicit::{run, Outcome, Settings};
+use rcdem::scenario::Scenario;
+use std::path::Path;
+
+fn solve(limits: JumpLimits, max_iterations: usize) -> Outcome {
+    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
+    let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
+    let mut settings = Settings::from_scenario(&s, &model);
+    // few enough that the attempts on the softening branch fail, and so the static completions
+    settings.max_iterations = max_iterations;
+    settings.jump_cycles = usize::MAX;
+    settings.jump = limits;
+    let out = run(&mut model, &settings, &mut NoObserver).unwrap();
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    out
+}
+
+#[test]
+fn stalled_jumps_stand_loose_and_the_damping_only_takes_energy() {
+    let out = solve(
+        JumpLimits {
+            tolerance: 1e-6,
+            stall_cycles: 40,
+            near_miss: 1e6,
+            ..JumpLimits::default()
+        },
+        2,
+    );
+    let jumps: Vec<_> = out.records.iter().filter(|r| r.control == "jump").collect();
+    let loose = jumps.iter().filter(|r| r.loose == 1).count();
+    eprintln!(
+        "{} jumps, {} loose; {}",
+        jumps.len(),
+        loose,
+        out.stop_reason
+    );
+    assert!(
+        loose > 0,
+        "no jump stood loose: the branch under test was not reached"
+    );
+    assert!(
+        jumps.iter().any(|r| r.residual > 1e-4),
+        "no relaxed state stood without its static completion"
+    );
+    let mut before = 0.0;
+    for r in &out.records {
+        assert!(
+            r.damped_j >= before - 1e-4 * r.external_work_j,
+            "step {} ({}): the damping's energy fell from {before:.6e} to {:.6e} J",
+            r.step,
+            r.control,
+            r.damped_j
+        );
+        before = r.damped_j;
+    }
+}
+
+/// A relaxation that stalls far above its tolerance is completed statically all the same (no
+/// near misses here): the run crosses its snap-throughs, every jump ending in static
+/// equilibrium. Before, such a jump failed and ended the run (Bažant–Kazemi d = 40.64 mm seed 2
+/// at its running maximum: 2.1e-2 after 100,075 cycles).
+#[test]
+fn far_stalls_are_completed_statically() {
+    let out = solve(
+        JumpLimits {
+            tolerance: 1e-9,
+            stall_cycles: 300,
+            near_miss: 1.0,
+            ..JumpLimits::default()
+        },
+        6,
+    );
+    assert!(out.completed, "{}", out.stop_reason);
+    let jumps: Vec<_> = out.records.iter().filter(|r| r.control == "jump").collect();
+    assert!(
+        out.timings.completed_stalls > 0,
+        "no stalled relaxation was completed statically: the branch under test was not reached"
+    );
+    assert_eq!(out.timings.settled_jumps, 0);
+    for r in &jumps {
+        assert!(
+            r.residual <= 1e-5,
+            "jump {} stood at {:.2e}",
+            r.step,
+            r.residual
+        );
+    }
+    for r in &out.records {
+        assert!(
+            r.energy_error.abs() <= 1e-3,
+            "step {}: |W − E − D − L|/W = {:.2e}",
+            r.step,
+            r.energy_error
+        );
+    }
+}
