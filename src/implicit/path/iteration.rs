@@ -37,6 +37,33 @@ pub(super) const LOOSE_FACTOR: f64 = 100.0;
 /// (Earlier, AE8 to 0.4 mm: 20 instead of 40 with the same path quality.)
 const STAGNATION_ITERATIONS: usize = 16;
 
+/// Round-off floor of the constraint residual: `1e-14 Σ|hₑ uₑ|` (the constraint is a sum of
+/// such products; below this its value is noise).
+pub(super) fn constraint_round_off(h: &[f64], u: &[f64]) -> f64 {
+    1e-14 * h.iter().zip(u).map(|(a, b)| (a * b).abs()).sum::<f64>()
+}
+
+/// The load increment of the bordered solve: with `δu_I = K⁻¹f̂` and `δu_II = K⁻¹r`, the
+/// linearised constraint `g + hᵀ(δu_II + δλ δu_I) = 0` gives `δλ = −(g + hᵀδu_II) / hᵀδu_I`
+/// (the displacement-controlled arc-length method). `Err(hᵀδu_I)` when the denominator vanishes
+/// against `max|h| · max|δu_I|` (the constraint cannot control the load).
+pub(super) fn bordered_load_increment(
+    h: &[f64],
+    du_i: &[f64],
+    du_ii: &[f64],
+    g: f64,
+) -> Result<f64, f64> {
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let den = dot(h, du_i);
+    let num = g + dot(h, du_ii);
+    let hnorm = h.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let dnorm = du_i.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    if !den.is_finite() || den.abs() <= 1e-14 * hnorm * dnorm || hnorm == 0.0 {
+        return Err(den);
+    }
+    Ok(-num / den)
+}
+
 impl State<'_> {
     /// One step with constraint `con` of size `dtau` from the committed state `(u0, lam0)`: the
     /// secant iteration with Anderson acceleration; where it does not converge (and the tangent
@@ -136,13 +163,7 @@ impl State<'_> {
             let c = con.value_and_gradient(self.model, &self.u, u0, &mut self.h);
             let g = c - dtau;
             // constraint tolerance: relative to the step, with the round-off floor of hᵀu
-            let round_off: f64 = 1e-14
-                * self
-                    .h
-                    .iter()
-                    .zip(&self.u)
-                    .map(|(a, b)| (a * b).abs())
-                    .sum::<f64>();
+            let round_off = constraint_round_off(&self.h, &self.u);
             let gtol = (gtol_rel * dtau.abs())
                 .max(round_off)
                 .max(f64::MIN_POSITIVE);
@@ -269,22 +290,13 @@ impl State<'_> {
                 tc.apply(self.model, &mut self.du_t);
             }
             self.timings.solve += t.elapsed().as_secs_f64();
-            let den: f64 = self.h.iter().zip(&self.du_t).map(|(a, b)| a * b).sum();
-            let num: f64 = g + self
-                .h
-                .iter()
-                .zip(&self.du_ii)
-                .map(|(a, b)| a * b)
-                .sum::<f64>();
-            let hnorm = self.h.iter().map(|v| v.abs()).fold(0.0, f64::max);
-            let dnorm = self.du_t.iter().map(|v| v.abs()).fold(0.0, f64::max);
-            if den.abs() <= 1e-14 * hnorm * dnorm || hnorm == 0.0 {
-                return Err(StepFailure::NoConvergence(format!(
-                    "{} constraint is singular (h·K⁻¹f̂ = {den:.3e}) at iteration {it}",
-                    con.kind().name()
-                )));
-            }
-            let dl = -num / den;
+            let dl =
+                bordered_load_increment(&self.h, &self.du_t, &self.du_ii, g).map_err(|den| {
+                    StepFailure::NoConvergence(format!(
+                        "{} constraint is singular (h·K⁻¹f̂ = {den:.3e}) at iteration {it}",
+                        con.kind().name()
+                    ))
+                })?;
             for e in 0..n {
                 x[e] = self.u[e];
                 f[e] = self.du_ii[e] + dl * self.du_t[e];
@@ -347,5 +359,27 @@ impl State<'_> {
                 "the damage-locked solution is not an equilibrium of the unlocked laws (residual {res:.3e} F_ref)"
             )))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bordered_increment_satisfies_the_linearised_constraint() {
+        let h = [0.5, -1.0, 2.0];
+        let (du_i, du_ii) = ([1.0, 0.25, 0.75], [0.1, -0.3, 0.05]);
+        let g = 0.02;
+        let dl = bordered_load_increment(&h, &du_i, &du_ii, g).unwrap();
+        let lin: f64 = g + h
+            .iter()
+            .zip(du_ii.iter().zip(&du_i))
+            .map(|(a, (b, c))| a * (b + dl * c))
+            .sum::<f64>();
+        assert!(lin.abs() < 1e-15, "{lin}");
+        // a constraint orthogonal to K⁻¹f̂ cannot control the load
+        assert!(bordered_load_increment(&[1.0, -1.0], &[1.0, 1.0], &[0.0, 0.0], 0.0).is_err());
+        assert!(bordered_load_increment(&[0.0, 0.0], &[1.0, 1.0], &[0.0, 0.0], 0.0).is_err());
     }
 }

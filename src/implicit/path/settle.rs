@@ -23,7 +23,7 @@
 //! they unload), and the path after them took 1.25–1.9 times the steps and iterations (seeds 1
 //! and 2).
 
-use super::iteration::LOOSE_FACTOR;
+use super::iteration::{bordered_load_increment, constraint_round_off, LOOSE_FACTOR};
 use super::{Converged, State};
 use crate::explicit::masses::{mass_stiffness, MassScaling};
 use crate::implicit::constraint::Constraint;
@@ -102,13 +102,7 @@ impl State<'_> {
             }
             // the plate constraint as in the step iteration: relative to the push, with the
             // round-off floor of hᵀu
-            let round_off: f64 = 1e-14
-                * self
-                    .h
-                    .iter()
-                    .zip(&self.u)
-                    .map(|(a, b)| (a * b).abs())
-                    .sum::<f64>();
+            let round_off = constraint_round_off(&self.h, &self.u);
             let gtol = (1e-10 * dtau.abs()).max(round_off);
             let balanced = rt <= self.s.tolerance * fref
                 && rr <= self.s.tolerance * fref * self.model.mean_radius
@@ -149,17 +143,8 @@ impl State<'_> {
                 .solve_in_place(&mut self.du_ii, 1)
                 .map_err(|e| e.to_string())?;
             self.timings.solve += t.elapsed().as_secs_f64();
-            let den: f64 = self.h.iter().zip(&self.du_i).map(|(a, b)| a * b).sum();
-            let num: f64 = g + self
-                .h
-                .iter()
-                .zip(&self.du_ii)
-                .map(|(a, b)| a * b)
-                .sum::<f64>();
-            if den == 0.0 || !den.is_finite() {
-                return Err(format!("the plate constraint is singular at cycle {it}"));
-            }
-            let dl = -num / den;
+            let dl = bordered_load_increment(&self.h, &self.du_i, &self.du_ii, g)
+                .map_err(|_| format!("the plate constraint is singular at cycle {it}"))?;
             // restart when the motion goes against the unbalanced force (uphill)
             let uphill: f64 = v.iter().zip(&self.r).map(|(a, b)| a * b).sum();
             let beta = if uphill < 0.0 { 0.0 } else { MOMENTUM };
