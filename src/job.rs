@@ -193,6 +193,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         held_bonds: outcome.timings.held_bonds,
         settled_jumps: outcome.timings.settled_jumps,
         completed_stalls: outcome.timings.completed_stalls,
+        jump_restarts: outcome.timings.jump_restarts,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

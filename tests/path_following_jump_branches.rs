@@ -5,7 +5,8 @@
 //! when that got further, else at the relaxed state with the relaxed state's own histories.
 //! Whatever stands, the energy the damping took can only grow (W − E − D is booked as damping
 //! at a jump: a standing state with another state's damage made it fall, Bažant–Kazemi
-//! d = 40.64 mm seed 1, jump 673, −0.137 J before 9bdc080).
+//! d = 40.64 mm seed 1, jump 673, −0.137 J before 9bdc080). And the restarts of a diverging
+//! relaxation, and the static completion of one that stalled far from its tolerance.
 
 use rcdem::implicit::path::{JumpLimits, NoObserver};
 use rcdem::implicit::{run, Outcome, Settings};
@@ -95,6 +96,41 @@ fn far_stalls_are_completed_statically() {
             r.residual
         );
     }
+    for r in &out.records {
+        assert!(
+            r.energy_error.abs() <= 1e-3,
+            "step {}: |W − E − D − L|/W = {:.2e}",
+            r.step,
+            r.energy_error
+        );
+    }
+}
+
+/// A jump relaxation that diverges (here: masses a twentieth of Eq. 8's, far below the
+/// stability limit of the centred differences) starts again from the jump's start with the
+/// elastic masses; the run crosses its snap-throughs as with the production masses, with the
+/// energy balance closed.
+#[test]
+fn a_diverging_jump_restarts_with_the_elastic_masses() {
+    let out = solve(
+        JumpLimits {
+            masses: rcdem::explicit::masses::MassScaling {
+                mass_factor: 0.05,
+                ..Default::default()
+            },
+            ..JumpLimits::default()
+        },
+        6,
+    );
+    assert!(out.completed, "{}", out.stop_reason);
+    let jumps = out.records.iter().filter(|r| r.control == "jump").count();
+    assert!(jumps > 0);
+    assert!(
+        out.timings.jump_restarts >= jumps,
+        "{} restarts for {jumps} jumps: the light masses did not diverge",
+        out.timings.jump_restarts
+    );
+    assert_eq!(out.timings.settled_jumps, 0);
     for r in &out.records {
         assert!(
             r.energy_error.abs() <= 1e-3,

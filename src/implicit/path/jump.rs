@@ -26,6 +26,9 @@ pub struct JumpLimits {
     pub max_cycles: usize,
     /// Cycles without a 1 % better ratio after which the relaxation has stalled (50,000).
     pub stall_cycles: usize,
+    /// Masses of the first relaxation (Eq. 8 from the secants, at least a tenth of the elastic
+    /// stiffness); one that diverges restarts with the elastic masses, then twice those.
+    pub masses: crate::explicit::masses::MassScaling,
 }
 
 impl Default for JumpLimits {
@@ -36,6 +39,7 @@ impl Default for JumpLimits {
             tighter: 10.0,
             max_cycles: 400_000,
             stall_cycles: 50_000,
+            masses: crate::explicit::masses::MassScaling::default(),
         }
     }
 }
@@ -202,7 +206,7 @@ impl State<'_> {
         // explicit solver's own dynamic increments): cracks that close during the jump bring
         // their elastic stiffness back at once
         let masses = [
-            MassScaling::default(),
+            limits.masses,
             MassScaling {
                 stiffness_floor: 1.0,
                 ..MassScaling::default()
@@ -217,6 +221,7 @@ impl State<'_> {
         for (k, m) in masses.iter().enumerate() {
             if k > 0 {
                 start.restore(self);
+                self.timings.jump_restarts += 1;
             }
             dy.u.copy_from_slice(&self.u);
             let defl = self.model.deflection.value(&self.u);

@@ -194,6 +194,8 @@ pub struct Timings {
     /// Jumps whose explicit relaxation ended short of its tolerance (stalled or at its cycle
     /// cap) and whose static completion converged.
     pub completed_stalls: usize,
+    /// Explicit jump relaxations started again with heavier masses after one diverged.
+    pub jump_restarts: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
