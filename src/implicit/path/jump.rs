@@ -239,6 +239,7 @@ impl State<'_> {
                 &stop,
             );
             r.cycles += cycles;
+            trace_stage(step, "adaptive damping", &r);
             if !r.diverged {
                 break;
             }
@@ -250,11 +251,28 @@ impl State<'_> {
                 alpha: 0.8,
                 sign: crate::explicit::DampingSign::Trial,
             };
+            // where the adaptive damping ended: the histories it committed, the state, the ratio
+            let adaptive = (Start::take(self), dy.u.clone(), r);
             let more = relax::relax(self.model, &mut dy, &local, Some(&loading), &stop);
             r = relax::Relaxed {
                 cycles: r.cycles + more.cycles,
                 ..more
             };
+            trace_stage(step, "local damping", &r);
+            if !r.converged && (r.diverged || r.ratio > adaptive.2.ratio) {
+                // the local damping ended further from equilibrium than the adaptive damping
+                // (Bažant–Kazemi d = 40.64 mm seed 2 at its running maximum: 5.9e-3 after the
+                // adaptive damping, 2.1e-2 after the local damping, and the run ended there): the
+                // relaxation goes on from where the adaptive damping ended, its sub-commits undone
+                let (histories, u, ended) = adaptive;
+                histories.restore_histories(self);
+                dy.u.copy_from_slice(&u);
+                dy.rest();
+                r = relax::Relaxed {
+                    cycles: r.cycles,
+                    ..ended
+                };
+            }
         }
         if crate::interrupt::requested() && !r.converged {
             return Err("the relaxation was interrupted".to_string());
@@ -353,5 +371,28 @@ impl State<'_> {
                 Ok((cycles, r.ratio))
             }
         }
+    }
+}
+
+/// One stage of a jump's relaxation, under `RCDEM_TRACE`.
+fn trace_stage(step: usize, stage: &str, r: &crate::explicit::relax::Relaxed) {
+    if std::env::var_os("RCDEM_TRACE").is_some() {
+        eprintln!(
+            "jump {step}: {stage}: {} after {} cycles, ratio {:.2e}, load {:.4} kN, kinetic {:.3e} of stored {:.3e} N·mm",
+            if r.converged {
+                "converged"
+            } else if r.diverged {
+                "diverged"
+            } else if r.stalled {
+                "stalled"
+            } else {
+                "stopped"
+            },
+            r.cycles,
+            r.ratio,
+            r.load * 1e-3,
+            r.kinetic,
+            r.stored
+        );
     }
 }
