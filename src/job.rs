@@ -194,6 +194,9 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         settled_jumps: outcome.timings.settled_jumps,
         completed_stalls: outcome.timings.completed_stalls,
         jump_restarts: outcome.timings.jump_restarts,
+        local_reverts: outcome.timings.local_reverts,
+        stood_relaxed_on: outcome.timings.stood_relaxed_on,
+        stood_relaxed: outcome.timings.stood_relaxed,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

@@ -3,27 +3,57 @@
 //! few cycles, its static completion has too few iterations to converge, and the relaxed state
 //! stands as a loose step — after a relaxation on to a tenth of the tolerance, at its end state
 //! when that got further, else at the relaxed state with the relaxed state's own histories.
-//! Whatever stands, the energy the damping took can only grow (W − E − D is booked as damping
-//! at a jump: a standing state with another state's damage made it fall, Bažant–Kazemi
-//! d = 40.64 mm seed 1, jump 673, −0.137 J before 9bdc080). And the restarts of a diverging
-//! relaxation, and the static completion of one that stalled far from its tolerance.
+//! Also the restarts of a diverging relaxation, and the static completion of a last-resort
+//! relaxation that stalled far from its tolerance.
+//!
+//! Whatever stands, the energy the damping took can only grow: at a jump W − E − D is booked as
+//! damping (so the energy error of a jump step is zero by construction), and a state standing
+//! with another state's damage made it fall (Bažant–Kazemi d = 40.64 mm seed 1, jump 673,
+//! −0.137 J before 9bdc080).
 
 use rcdem::implicit::path::{JumpLimits, NoObserver};
 use rcdem::implicit::{run, Outcome, Settings};
 use rcdem::scenario::Scenario;
 use std::path::Path;
 
-fn solve(limits: JumpLimits, max_iterations: usize) -> Outcome {
+fn solve(limits: JumpLimits, max_iterations: usize, jump_cycles: usize) -> Outcome {
     let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
     let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
     let mut settings = Settings::from_scenario(&s, &model);
     // few enough that the attempts on the softening branch fail, and so the static completions
     settings.max_iterations = max_iterations;
-    settings.jump_cycles = usize::MAX;
+    settings.jump_cycles = jump_cycles;
     settings.jump = limits;
     let out = run(&mut model, &settings, &mut NoObserver).unwrap();
     assert!(out.failure.is_none(), "{:?}", out.failure);
     out
+}
+
+/// The damping's energy never falls by more than 1e-4 W (a loose state's residual work), and
+/// the steps between the jumps keep the balance to 1e-3 W.
+fn assert_energy(out: &Outcome) {
+    let mut before = 0.0;
+    for r in &out.records {
+        assert!(
+            r.damped_j >= before - 1e-4 * r.external_work_j,
+            "step {} ({}): the damping's energy fell from {before:.6e} to {:.6e} J",
+            r.step,
+            r.control,
+            r.damped_j
+        );
+        assert!(
+            r.energy_error.abs() <= 1e-3,
+            "step {} ({}): |W − E − D − L|/W = {:.2e}",
+            r.step,
+            r.control,
+            r.energy_error
+        );
+        before = r.damped_j;
+    }
+}
+
+fn jumps(out: &Outcome) -> usize {
+    out.records.iter().filter(|r| r.control == "jump").count()
 }
 
 #[test]
@@ -36,59 +66,46 @@ fn stalled_jumps_stand_loose_and_the_damping_only_takes_energy() {
             ..JumpLimits::default()
         },
         2,
+        usize::MAX,
     );
-    let jumps: Vec<_> = out.records.iter().filter(|r| r.control == "jump").collect();
-    let loose = jumps.iter().filter(|r| r.loose == 1).count();
-    eprintln!(
-        "{} jumps, {} loose; {}",
-        jumps.len(),
-        loose,
-        out.stop_reason
-    );
+    eprintln!("{} jumps; {:?}", jumps(&out), out.timings);
+    assert_energy(&out);
     assert!(
-        loose > 0,
-        "no jump stood loose: the branch under test was not reached"
+        out.timings.stood_relaxed > 0,
+        "no jump stood at its relaxed state: the branch under test was not reached"
     );
-    assert!(
-        jumps.iter().any(|r| r.residual > 1e-4),
-        "no relaxed state stood without its static completion"
-    );
-    let mut before = 0.0;
-    for r in &out.records {
-        assert!(
-            r.damped_j >= before - 1e-4 * r.external_work_j,
-            "step {} ({}): the damping's energy fell from {before:.6e} to {:.6e} J",
-            r.step,
-            r.control,
-            r.damped_j
-        );
-        before = r.damped_j;
-    }
+    assert!(out.timings.stood_relaxed_on > 0);
+    // the local damping ended further off than the adaptive damping before it, and the
+    // relaxation went back to the adaptive damping's end (its sub-commits undone)
+    assert!(out.timings.local_reverts > 0);
 }
 
-/// A relaxation that stalls far above its tolerance is completed statically all the same (no
-/// near misses here): the run crosses its snap-throughs, every jump ending in static
-/// equilibrium. Before, such a jump failed and ended the run (Bažant–Kazemi d = 40.64 mm seed 2
-/// at its running maximum: 2.1e-2 after 100,075 cycles).
+/// A last-resort relaxation (after the preconditioned relaxation failed: here it has no
+/// cycles) that stalls far above its tolerance is completed statically: the run crosses its
+/// snap-throughs, every jump ending in static equilibrium. Before, such a jump ended the run
+/// (Bažant–Kazemi d = 40.64 mm seed 2 at its running maximum: 2.1e-2 after 100,075 cycles).
 #[test]
-fn far_stalls_are_completed_statically() {
+fn last_resort_stalls_are_completed_statically() {
     let out = solve(
         JumpLimits {
             tolerance: 1e-9,
             stall_cycles: 300,
             near_miss: 1.0,
+            settle_cycles: 0,
             ..JumpLimits::default()
         },
         6,
+        1_000,
     );
+    eprintln!("{} jumps; {:?}", jumps(&out), out.timings);
     assert!(out.completed, "{}", out.stop_reason);
-    let jumps: Vec<_> = out.records.iter().filter(|r| r.control == "jump").collect();
+    assert!(jumps(&out) > 0);
     assert!(
         out.timings.completed_stalls > 0,
         "no stalled relaxation was completed statically: the branch under test was not reached"
     );
     assert_eq!(out.timings.settled_jumps, 0);
-    for r in &jumps {
+    for r in out.records.iter().filter(|r| r.control == "jump") {
         assert!(
             r.residual <= 1e-5,
             "jump {} stood at {:.2e}",
@@ -96,20 +113,12 @@ fn far_stalls_are_completed_statically() {
             r.residual
         );
     }
-    for r in &out.records {
-        assert!(
-            r.energy_error.abs() <= 1e-3,
-            "step {}: |W − E − D − L|/W = {:.2e}",
-            r.step,
-            r.energy_error
-        );
-    }
+    assert_energy(&out);
 }
 
 /// A jump relaxation that diverges (here: masses a twentieth of Eq. 8's, far below the
 /// stability limit of the centred differences) starts again from the jump's start with the
-/// elastic masses; the run crosses its snap-throughs as with the production masses, with the
-/// energy balance closed.
+/// elastic masses; the run crosses its snap-throughs as with the production masses.
 #[test]
 fn a_diverging_jump_restarts_with_the_elastic_masses() {
     let out = solve(
@@ -121,22 +130,17 @@ fn a_diverging_jump_restarts_with_the_elastic_masses() {
             ..JumpLimits::default()
         },
         6,
+        usize::MAX,
     );
+    eprintln!("{} jumps; {:?}", jumps(&out), out.timings);
     assert!(out.completed, "{}", out.stop_reason);
-    let jumps = out.records.iter().filter(|r| r.control == "jump").count();
-    assert!(jumps > 0);
+    let n = jumps(&out);
+    assert!(n > 0);
     assert!(
-        out.timings.jump_restarts >= jumps,
-        "{} restarts for {jumps} jumps: the light masses did not diverge",
+        out.timings.jump_restarts >= n,
+        "{} restarts for {n} jumps: the light masses did not diverge",
         out.timings.jump_restarts
     );
     assert_eq!(out.timings.settled_jumps, 0);
-    for r in &out.records {
-        assert!(
-            r.energy_error.abs() <= 1e-3,
-            "step {}: |W − E − D − L|/W = {:.2e}",
-            r.step,
-            r.energy_error
-        );
-    }
+    assert_energy(&out);
 }

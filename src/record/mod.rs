@@ -125,6 +125,13 @@ pub struct Summary {
     /// Explicit jump relaxations started again with heavier masses after one diverged
     /// (implicit).
     pub jump_restarts: usize,
+    /// Jump relaxations whose local-damping stage ended further from equilibrium than the
+    /// adaptive damping, and went back to the adaptive damping's end (implicit).
+    pub local_reverts: usize,
+    /// Jumps whose static completion failed: stood at the end of their relaxation on to a
+    /// tighter tolerance, or at the relaxed state with its own histories (implicit).
+    pub stood_relaxed_on: usize,
+    pub stood_relaxed: usize,
 }
 
 impl Summary {

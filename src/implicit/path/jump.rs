@@ -16,14 +16,17 @@ pub const JUMP_TOLERANCE: f64 = 1e-3;
 pub struct JumpLimits {
     /// Unbalanced-force ratio at which the relaxation stops ([`JUMP_TOLERANCE`]).
     pub tolerance: f64,
-    /// A relaxation that stalls below this multiple of the tolerance stands as a loose step
-    /// when its static completion does not converge (10).
+    /// A relaxation that stalls below this multiple of the tolerance is handed to the static
+    /// completion (further off, it gives way to the preconditioned relaxation unless it is the
+    /// jump's last resort), and stands as a loose step when that does not converge (10).
     pub near_miss: f64,
     /// A relaxed state the static completion could not finish is relaxed on to
     /// `tolerance / tighter` before it stands (10).
     pub tighter: f64,
     /// Cycle cap of one stage of the explicit relaxation (400,000).
     pub max_cycles: usize,
+    /// Cycle cap of the preconditioned relaxation (`settle.rs`; 3,000).
+    pub settle_cycles: usize,
     /// Cycles without a 1 % better ratio after which the relaxation has stalled (50,000).
     pub stall_cycles: usize,
     /// Masses of the first relaxation (Eq. 8 from the secants, at least a tenth of the elastic
@@ -38,6 +41,7 @@ impl Default for JumpLimits {
             near_miss: 10.0,
             tighter: 10.0,
             max_cycles: 400_000,
+            settle_cycles: 3_000,
             stall_cycles: 50_000,
             masses: crate::explicit::masses::MassScaling::default(),
         }
@@ -121,7 +125,7 @@ impl State<'_> {
         let start = Start::take(self);
         let max_cycles = self.s.jump.max_cycles;
         let explicit = if budget > 0 {
-            self.relax_explicitly(step, push, peak, budget.min(max_cycles))
+            self.relax_explicitly(step, push, peak, budget.min(max_cycles), false)
         } else {
             Err("no explicit relaxation".to_string())
         };
@@ -158,7 +162,7 @@ impl State<'_> {
                     eprintln!("jump {step}: {e}; relaxed explicitly without a cycle limit");
                 }
                 start.restore(self);
-                let last = self.relax_explicitly(step, push, peak, max_cycles);
+                let last = self.relax_explicitly(step, push, peak, max_cycles, true);
                 if last.is_err() {
                     // the run ends at the start of the jump: its histories as they were
                     start.restore(self);
@@ -172,14 +176,15 @@ impl State<'_> {
         }
     }
 
-    /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage; with
-    /// [`JumpLimits::max_cycles`] it is the jump's last resort.
+    /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage;
+    /// `last_resort`: nothing is tried after it (the run ends if it fails).
     fn relax_explicitly(
         &mut self,
         step: usize,
         push: f64,
         peak: f64,
         max_cycles: usize,
+        last_resort: bool,
     ) -> Result<(usize, f64), String> {
         use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, Dynamics};
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
@@ -265,6 +270,7 @@ impl State<'_> {
                 // adaptive damping, 2.1e-2 after the local damping, and the run ended there): the
                 // relaxation goes on from where the adaptive damping ended, its sub-commits undone
                 let (histories, u, ended) = adaptive;
+                self.timings.local_reverts += 1;
                 histories.restore_histories(self);
                 dy.u.copy_from_slice(&u);
                 dy.rest();
@@ -291,7 +297,7 @@ impl State<'_> {
         // 100,075 cycles) — the state then stands only in static equilibrium. Earlier, such a
         // relaxation gives way to the preconditioned one, as it always has.
         let near = r.converged || r.ratio <= limits.near_miss * limits.tolerance;
-        if !near && max_cycles < limits.max_cycles {
+        if !near && !last_resort {
             return Err(format!(
                 "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
                 r.ratio, r.cycles
@@ -348,6 +354,7 @@ impl State<'_> {
                     // converged, or moved on without reaching the tighter tolerance (a crack
                     // still running): its end state stands, with the histories it committed
                     self.stand_at(&dy.u, more.load);
+                    self.timings.stood_relaxed_on += 1;
                     if std::env::var_os("RCDEM_TRACE").is_some() {
                         eprintln!(
                             "jump {step}: stands at the end of its relaxation on (ratio {:.2e})",
@@ -362,6 +369,7 @@ impl State<'_> {
                 // d = 40.64 mm seed 1, jump 673, the damping's share of the balance −0.137 J)
                 relaxed.restore_histories(self);
                 self.stand_at(&du, dlam);
+                self.timings.stood_relaxed += 1;
                 if std::env::var_os("RCDEM_TRACE").is_some() {
                     eprintln!(
                         "jump {step}: stands at its relaxed state (ratio {:.2e}; relaxed on: {:.2e})",

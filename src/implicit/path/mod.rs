@@ -196,6 +196,14 @@ pub struct Timings {
     pub completed_stalls: usize,
     /// Explicit jump relaxations started again with heavier masses after one diverged.
     pub jump_restarts: usize,
+    /// Jump relaxations whose local-damping stage ended further from equilibrium than the
+    /// adaptive damping before it, and went back to the adaptive damping's end.
+    pub local_reverts: usize,
+    /// Jumps whose static completion failed that stood at the end of their relaxation on to a
+    /// tighter tolerance (with its histories), and those that stood at the relaxed state (with
+    /// the relaxed state's histories).
+    pub stood_relaxed_on: usize,
+    pub stood_relaxed: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.

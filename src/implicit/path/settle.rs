@@ -38,9 +38,6 @@ const MOMENTUM: f64 = 0.8;
 /// Cycles between refactorizations of the mass (the current secant).
 const REFACTOR_CYCLES: usize = 25;
 
-/// Cycle cap.
-const MAX_CYCLES: usize = 3_000;
-
 /// Cycles without a 1 % improvement of the residual after which the relaxation has stalled.
 const STALL_CYCLES: usize = 300;
 
@@ -77,7 +74,8 @@ impl State<'_> {
         let mut last_res = f64::INFINITY;
         let mut growing = 0usize;
         let (mut best_res, mut best_it) = (f64::INFINITY, 0usize);
-        for it in 0..=MAX_CYCLES {
+        let max_cycles = self.s.jump.settle_cycles;
+        for it in 0..=max_cycles {
             let ev = self.evaluate_current(false);
             if ev.damage_growth > SUB_COMMIT {
                 self.model.commit();
@@ -113,7 +111,7 @@ impl State<'_> {
             // a residual that stopped falling within the loose bound of the step iteration is
             // accepted as loose (contacts sliding on their friction envelope make it creep);
             // above that bound the relaxation goes on (it can stall for a while and then fall)
-            let stalled = it == MAX_CYCLES || it > best_it + STALL_CYCLES;
+            let stalled = it == max_cycles || it > best_it + STALL_CYCLES;
             let loose = stalled && res <= LOOSE_FACTOR * self.s.tolerance && g.abs() <= gtol;
             if it > 0 && (balanced || loose) {
                 self.factored_at = None;
@@ -123,7 +121,7 @@ impl State<'_> {
                     loose: !balanced,
                 });
             }
-            if it == MAX_CYCLES {
+            if it == max_cycles {
                 break;
             }
             if crate::interrupt::requested() {
