@@ -13,7 +13,8 @@ use rcdem::validate::metrics::{
 };
 use rcdem::validate::readback::ContactState;
 use rcdem::validate::shear::{
-    crack_indicators, cracks, nominal_shear_mpa, principal_inclination, regions, CrackReading,
+    crack_indicators, cracks, load_support_line_deg, nominal_shear_mpa, principal_inclination,
+    regions, CrackReading,
 };
 
 #[test]
@@ -240,4 +241,15 @@ fn plastic_load_of_ae5_by_hand() {
         rcdem::scenario::Scenario::load(std::path::Path::new("scenarios/bosco_1990/ae0.toml"))
             .unwrap();
     assert!(rcdem::validate::bosco::plastic_load(&plain).is_none());
+}
+
+#[test]
+fn the_load_to_support_line_of_the_shear_beams() {
+    // d = 60.96 mm: span 426.72 mm, load points d apart, depth 1.25 d, bar axis 0.25 d above the
+    // bottom: a shear span of 3 d over a height of d, atan(1/3)
+    let d = 60.96;
+    let a = load_support_line_deg(7.0 * d, d, 1.25 * d, 0.25 * d);
+    assert!((a - (1.0f64 / 3.0).atan().to_degrees()).abs() < 1e-9, "{a}");
+    // a square shear span: 45°
+    assert!((load_support_line_deg(300.0, 100.0, 110.0, 10.0) - 45.0).abs() < 1e-9);
 }

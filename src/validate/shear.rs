@@ -288,6 +288,14 @@ pub fn run_indicators(run: &SeedRun, d_mm: f64) -> Result<CrackIndicators, Strin
     .ok_or_else(|| "no open crack in the span".to_string())
 }
 
+/// Inclination (degrees) of the straight line from a load point on the top face to the
+/// support at the bar axis, over a shear span of `(span − spacing)/2`: a diagonal crack that
+/// runs the whole shear span is about this steep (d = 60.96 mm, a/d = 3: 18.4°).
+pub fn load_support_line_deg(span: f64, spacing: f64, depth: f64, bar_y: f64) -> f64 {
+    let a = 0.5 * (span - spacing);
+    (depth - bar_y).atan2(a).to_degrees()
+}
+
 /// Nominal shear strength (MPa) of a total load `P` (kN): `v = (P/2) / (b d)`.
 pub fn nominal_shear_mpa(p_kn: f64, b_mm: f64, d_mm: f64) -> f64 {
     0.5 * p_kn * 1e3 / (b_mm * d_mm)
@@ -434,6 +442,21 @@ pub fn case_checks(
     if !seen.is_empty() {
         d.push_str(&format!("; {}", seen.join("; ")));
     }
+    let line = runs.iter().find_map(|r| {
+        let s = r.scenario.as_ref()?;
+        let bar_y = s.reinforcement.iter().map(|b| b.y_mm).reduce(f64::max)?;
+        Some(load_support_line_deg(
+            s.loading.span_mm?,
+            s.loading.load_spacing_mm?,
+            s.specimen.depth_mm,
+            bar_y,
+        ))
+    });
+    if let Some(line) = line {
+        d.push_str(&format!(
+            "; the line from a load point on the top face to the support at the bar axis: {line:.1}°"
+        ));
+    }
     let c = Check::new(
         SECTION,
         &format!("{name}: inclination of the main shear-span crack"),
@@ -457,8 +480,10 @@ fn why_crack(c: &Check) -> Option<Why> {
             c,
             "The widest crack in the web of the more opened shear span is not inclined like a diagonal: the failure \
              was flexural (a vertical crack), the run ended before the diagonal crack opened, or the diagonal crack \
-             runs flat into a splitting crack along the bar — the detail gives the main crack's extent, and the \
-             report's crack picture shows which.",
+             runs flat into a splitting crack along the bar, or it runs the whole shear span from the load plate to \
+             the support, which is flatter than the band where the shear span is long (the detail gives that \
+             line's inclination) — the detail gives the main crack's extent, and the report's crack picture shows \
+             which.",
         )),
         _ => None,
     }
