@@ -6,10 +6,10 @@
 //! Also the restarts of a diverging relaxation, and the static completion of a last-resort
 //! relaxation that stalled far from its tolerance.
 //!
-//! Whatever stands, the energy the damping took can only grow: at a jump W − E − D is booked as
-//! damping (so the energy error of a jump step is zero by construction), and a state standing
-//! with another state's damage made it fall (Bažant–Kazemi d = 40.64 mm seed 1, jump 673,
-//! −0.137 J before 9bdc080).
+//! Whatever stands, the energy the damping took can only grow: at a jump ΔW − ΔE − ΔD of the
+//! jump is booked as damping, and a state standing with another state's damage made it fall
+//! (Bažant–Kazemi d = 40.64 mm seed 1, jump 673, −0.137 J before 9bdc080); the balance error of
+//! the steps before a jump stays in the error.
 
 use rcdem::implicit::path::{JumpLimits, NoObserver};
 use rcdem::implicit::{run, Outcome, Settings};

@@ -829,8 +829,13 @@ pub fn run(
         };
         let snap = defl < defl0 && st.lam < lam0 && control_grew;
         if jumped {
-            // the work not found as stored or dissipated energy went into the damping
-            damped = w_ext - stored - dissipated;
+            // the work of the jump not found as stored or dissipated energy went into the
+            // damping: L grows by ΔW − ΔE − ΔD of the jump, and the balance error of the steps
+            // before it stays in the error (booking L = W − E − D had reset it to zero at every
+            // jump, and a negative error then showed as the damping giving energy back:
+            // Bažant–Kazemi d = 40.64 mm seed 2, −2.2e-3 W after the loose jump 840, then L fell
+            // by 3.1 mJ at jump 851)
+            damped = w_ext - stored - dissipated - audit.error;
         }
         let energy_error = if w_ext.abs() > 0.0 {
             (w_ext - stored - dissipated - damped) / w_ext
