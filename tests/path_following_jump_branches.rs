@@ -144,3 +144,35 @@ fn a_diverging_jump_restarts_with_the_elastic_masses() {
     assert_eq!(out.timings.settled_jumps, 0);
     assert_energy(&out);
 }
+
+/// A preconditioned relaxation still gaining at its cycle cap goes on to its first stall (at
+/// most four times the cap): with a cap of 30 cycles, below what these jumps take (50–90), every
+/// jump is still done by it, none by the explicit relaxation after it. Before, such a
+/// relaxation failed at its cap (Bažant–Kazemi d = 60.96 mm seed 2 at its maximum: 2.6e-4 at
+/// cycle 3,000, the best at cycle 2,976).
+#[test]
+fn a_gaining_preconditioned_relaxation_goes_past_its_cap() {
+    let out = solve(
+        JumpLimits {
+            settle_cycles: 30,
+            ..JumpLimits::default()
+        },
+        6,
+        0,
+    );
+    eprintln!("{} jumps; {:?}", jumps(&out), out.timings);
+    assert!(out.completed, "{}", out.stop_reason);
+    let n = jumps(&out);
+    assert!(n > 0);
+    assert_eq!(
+        out.timings.settled_jumps, n,
+        "a jump fell back to the explicit relaxation"
+    );
+    assert!(
+        out.records
+            .iter()
+            .any(|r| r.control == "jump" && r.iterations > 30),
+        "no jump went past the cap: the branch under test was not reached"
+    );
+    assert_energy(&out);
+}

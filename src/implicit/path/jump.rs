@@ -25,7 +25,8 @@ pub struct JumpLimits {
     pub tighter: f64,
     /// Cycle cap of one stage of the explicit relaxation (400,000).
     pub max_cycles: usize,
-    /// Cycle cap of the preconditioned relaxation (`settle.rs`; 3,000).
+    /// Cycle cap of the preconditioned relaxation (`settle.rs`; 3,000); one still gaining at the
+    /// cap goes on to its first stall, at most four times the cap.
     pub settle_cycles: usize,
     /// Cycles without a 1 % better ratio after which the relaxation has stalled (50,000).
     pub stall_cycles: usize,

@@ -41,6 +41,9 @@ const REFACTOR_CYCLES: usize = 25;
 /// Cycles without a 1 % improvement of the residual after which the relaxation has stalled.
 const STALL_CYCLES: usize = 300;
 
+/// A relaxation still gaining at its cycle cap may go on to this multiple of the cap.
+const EXTENSION: usize = 4;
+
 impl State<'_> {
     /// Factor the mass of the relaxation: the stiffnesses of the explicit masses (Eq. 8 and
     /// [`mass_stiffness`]: the secant, at least a tenth of the elastic value; the elastic value
@@ -75,7 +78,8 @@ impl State<'_> {
         let mut growing = 0usize;
         let (mut best_res, mut best_it) = (f64::INFINITY, 0usize);
         let max_cycles = self.s.jump.settle_cycles;
-        for it in 0..=max_cycles {
+        let hard_cap = max_cycles.saturating_mul(EXTENSION);
+        for it in 0..=hard_cap {
             let ev = self.evaluate_current(false);
             if ev.damage_growth > SUB_COMMIT {
                 self.model.commit();
@@ -111,7 +115,11 @@ impl State<'_> {
             // a residual that stopped falling within the loose bound of the step iteration is
             // accepted as loose (contacts sliding on their friction envelope make it creep);
             // above that bound the relaxation goes on (it can stall for a while and then fall)
-            let stalled = it == max_cycles || it > best_it + STALL_CYCLES;
+            // past its cycle cap a relaxation that still gains goes on, to its first stall
+            // (Bažant–Kazemi d = 60.96 mm seed 2 at its maximum: 2.6e-4 at the cap, the best at
+            // cycle 2,976 of 3,000, and the run ended)
+            let past_cap = it >= max_cycles && (it > best_it + STALL_CYCLES || it >= hard_cap);
+            let stalled = past_cap || it > best_it + STALL_CYCLES;
             let loose = stalled && res <= LOOSE_FACTOR * self.s.tolerance && g.abs() <= gtol;
             if it > 0 && (balanced || loose) {
                 self.factored_at = None;
@@ -121,7 +129,7 @@ impl State<'_> {
                     loose: !balanced,
                 });
             }
-            if it == max_cycles {
+            if past_cap {
                 break;
             }
             if crate::interrupt::requested() {
