@@ -11,6 +11,8 @@
 //! (Bažant–Kazemi d = 40.64 mm seed 1, jump 673, −0.137 J before 9bdc080); the balance error of
 //! the steps before a jump stays in the error.
 
+mod common;
+
 use rcdem::implicit::path::{JumpLimits, NoObserver};
 use rcdem::implicit::{run, Outcome, Settings};
 use rcdem::scenario::Scenario;
@@ -29,27 +31,8 @@ fn solve(limits: JumpLimits, max_iterations: usize, jump_cycles: usize) -> Outco
     out
 }
 
-/// The damping's energy never falls by more than 1e-4 W (a loose state's residual work), and
-/// the steps between the jumps keep the balance to 1e-3 W.
 fn assert_energy(out: &Outcome) {
-    let mut before = 0.0;
-    for r in &out.records {
-        assert!(
-            r.damped_j >= before - 1e-4 * r.external_work_j,
-            "step {} ({}): the damping's energy fell from {before:.6e} to {:.6e} J",
-            r.step,
-            r.control,
-            r.damped_j
-        );
-        assert!(
-            r.energy_error.abs() <= 1e-3,
-            "step {} ({}): |W − E − D − L|/W = {:.2e}",
-            r.step,
-            r.control,
-            r.energy_error
-        );
-        before = r.damped_j;
-    }
+    common::assert_energy_with_jumps(&out.records);
 }
 
 fn jumps(out: &Outcome) -> usize {

@@ -4,6 +4,8 @@
 //! same post-peak branch with the energy balance closed (W = E + D + L, L the energy the damping
 //! took) at every step.
 
+mod common;
+
 use rcdem::implicit::{path::NoObserver, run, Outcome, Settings};
 use rcdem::scenario::Scenario;
 use std::path::Path;
@@ -53,15 +55,7 @@ fn preconditioned_and_explicit_jumps_reach_the_same_branch() {
     assert_eq!(settled.timings.settled_jumps, jumps(&settled));
     for o in [&explicit, &settled] {
         assert!(o.completed, "{}", o.stop_reason);
-        for r in &o.records {
-            assert!(
-                r.energy_error.abs() <= 1e-3,
-                "step {} ({}): |W − E − D − L|/W = {}",
-                r.step,
-                r.control,
-                r.energy_error
-            );
-        }
+        common::assert_energy_with_jumps(&o.records);
     }
     let (pe, ps) = (peak(&explicit), peak(&settled));
     assert!((pe - ps).abs() < 0.02 * pe, "peaks {pe} vs {ps}");

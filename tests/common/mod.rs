@@ -141,3 +141,27 @@ pub fn curve(points: &[(f64, f64)]) -> Vec<rcdem::record::StepRecord> {
         })
         .collect()
 }
+
+/// The energy audit of a path with dynamic jumps: |W − E − D − L| ≤ 1e-3 W at every step, and
+/// the energy the damping took (L) never falls by more than 1e-4 W (a loose state's residual
+/// work): a jump's damping can only take energy.
+pub fn assert_energy_with_jumps(records: &[rcdem::record::StepRecord]) {
+    let mut before = 0.0;
+    for r in records {
+        assert!(
+            r.damped_j >= before - 1e-4 * r.external_work_j,
+            "step {} ({}): the damping's energy fell from {before:.6e} to {:.6e} J",
+            r.step,
+            r.control,
+            r.damped_j
+        );
+        assert!(
+            r.energy_error.abs() <= 1e-3,
+            "step {} ({}): |W − E − D − L|/W = {:.2e}",
+            r.step,
+            r.control,
+            r.energy_error
+        );
+        before = r.damped_j;
+    }
+}
