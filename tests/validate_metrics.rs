@@ -13,8 +13,8 @@ use rcdem::validate::metrics::{
 };
 use rcdem::validate::readback::ContactState;
 use rcdem::validate::shear::{
-    crack_indicators, cracks, load_support_line_deg, nominal_shear_mpa, principal_inclination,
-    regions, CrackReading,
+    crack_indicators, cracks, diagonal_band, load_support_line_deg, nominal_shear_mpa,
+    principal_inclination, regions, CrackReading,
 };
 
 #[test]
@@ -252,4 +252,17 @@ fn the_load_to_support_line_of_the_shear_beams() {
     assert!((a - (1.0f64 / 3.0).atan().to_degrees()).abs() < 1e-9, "{a}");
     // a square shear span: 45°
     assert!((load_support_line_deg(300.0, 100.0, 110.0, 10.0) - 45.0).abs() < 1e-9);
+}
+
+#[test]
+fn the_diagonal_band_keeps_a_crack_along_the_load_support_line_and_leaves_out_splitting_and_flexure(
+) {
+    let d = 60.96;
+    let (lo, hi) = diagonal_band(load_support_line_deg(7.0 * d, d, 1.25 * d, 0.25 * d));
+    let diagonal = |deg: f64| (lo..=hi).contains(&deg);
+    // d = 60.96 mm seed 1: a crack from the load plate to the support, 18.6°; d = 40.64 mm: 37°
+    assert!(diagonal(18.6) && diagonal(37.0), "{lo}–{hi}");
+    // a splitting crack along the bar (closer to 0° than to the 18.4° line) and a flexural crack
+    assert!(!diagonal(9.0) && !diagonal(80.0), "{lo}–{hi}");
+    assert!((lo - 9.22).abs() < 0.01 && hi == 70.0, "{lo}–{hi}");
 }

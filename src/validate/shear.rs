@@ -39,8 +39,9 @@ pub const SECTION: &str = "Bažant–Kazemi (1991) four-point bending — diagon
 pub const TOL_FORMULA: f64 = 0.5;
 /// A diagonal-shear failure opens its widest cracks in the shear spans.
 pub const MIN_SHEAR_SHARE: f64 = 0.5;
-/// Inclination band of a diagonal crack (degrees from the beam axis).
-pub const DIAGONAL_DEG: (f64, f64) = (20.0, 70.0);
+/// Upper end of the diagonal band (degrees from the beam axis): a flexural crack is near
+/// vertical.
+pub const FLEXURAL_DEG: f64 = 70.0;
 /// Contacts below this fraction of the largest opening of a span are left out of the fit.
 pub const OPENING_FLOOR: f64 = 0.1;
 /// Two opened contacts closer than this many largest particle diameters lie on one crack.
@@ -296,6 +297,18 @@ pub fn load_support_line_deg(span: f64, spacing: f64, depth: f64, bar_y: f64) ->
     (depth - bar_y).atan2(a).to_degrees()
 }
 
+/// Inclination band (degrees) of a diagonal crack in a shear span whose load–support line is
+/// `line_deg` steep ([`load_support_line_deg`]): from half that line's inclination — a crack
+/// closer in angle to the line from the load plate to the support than to a splitting crack
+/// along the bar — to [`FLEXURAL_DEG`].
+///
+/// Decision (session 10): the band was 20–70° for every size; for these a/d = 3 beams the
+/// line itself is 18.4°, so a crack that runs the whole shear span from the load plate to the
+/// support, the crack §3.2 describes, fell below it (d = 60.96 mm seed 1: 18.6°).
+pub fn diagonal_band(line_deg: f64) -> (f64, f64) {
+    (0.5 * line_deg, FLEXURAL_DEG)
+}
+
 /// Nominal shear strength (MPa) of a total load `P` (kN): `v = (P/2) / (b d)`.
 pub fn nominal_shear_mpa(p_kn: f64, b_mm: f64, d_mm: f64) -> f64 {
     0.5 * p_kn * 1e3 / (b_mm * d_mm)
@@ -457,12 +470,20 @@ pub fn case_checks(
             "; the line from a load point on the top face to the support at the bar axis: {line:.1}°"
         ));
     }
+    let target = match line {
+        Some(line) => {
+            // the bound as printed (0.1°) is the bound applied
+            let (lo, hi) = diagonal_band(line);
+            Target::Between((10.0 * lo).round() / 10.0, hi)
+        }
+        None => Target::Info,
+    };
     let c = Check::new(
         SECTION,
         &format!("{name}: inclination of the main shear-span crack"),
         "°",
-        Target::Between(DIAGONAL_DEG.0, DIAGONAL_DEG.1),
-        "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: the widest connected crack in the web, above the bar by d/4)",
+        target,
+        "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: from half the inclination of the line from a load point to the support — closer to that line than to a splitting crack along the bar — to 70°, flexural cracks being near vertical; the widest connected crack in the web, above the bar by d/4; the band was 20–70° before session 10, which left out a crack running the whole shear span of these a/d = 3 beams)",
         m,
     )
     .with_detail(d)
@@ -480,10 +501,8 @@ fn why_crack(c: &Check) -> Option<Why> {
             c,
             "The widest crack in the web of the more opened shear span is not inclined like a diagonal: the failure \
              was flexural (a vertical crack), the run ended before the diagonal crack opened, or the diagonal crack \
-             runs flat into a splitting crack along the bar, or it runs the whole shear span from the load plate to \
-             the support, which is flatter than the band where the shear span is long (the detail gives that \
-             line's inclination) — the detail gives the main crack's extent, and the report's crack picture shows \
-             which.",
+             runs flat into a splitting crack along the bar — the detail gives the main crack's extent, and the \
+             report's crack picture shows which.",
         )),
         _ => None,
     }
