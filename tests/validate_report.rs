@@ -2,7 +2,7 @@
 //! MISS, a missing one is NO DATA with its reason; links are relative to the report.
 
 use rcdem::validate::check::{meets, verdict, Check, Measured, Target, Verdict};
-use rcdem::validate::report::{fmt_num, relative_path, render};
+use rcdem::validate::report::{builds_of, fmt_num, relative_path, render};
 use rcdem::validate::{Figure, RunRow, ValidationReport, Why};
 use std::path::{Path, PathBuf};
 
@@ -137,6 +137,10 @@ fn the_report_marks_a_number_inside_its_target_pass_and_one_outside_miss() {
         md.contains("| 28 | `3aefc1f2e0-dirty` | `rcdem run"),
         "each run names the build that wrote it: {md}"
     );
+    assert!(
+        md.contains("The runs were written by one build (`3aefc1f2e0-dirty`: 1 run;"),
+        "the header counts the builds: {md}"
+    );
     assert!(md.contains("](runs/table1_tension/curves.svg)"), "{md}");
     assert!(
         md.contains("final cracks, seed 1](runs/table1_tension/seed1/cracks.svg)"),
@@ -214,4 +218,23 @@ fn seeds_without_a_value_are_left_out_of_the_mean_and_named() {
     );
     let (m, _) = aggregate(&[(1, Err("a".into())), (2, Err("b".into()))], "kN", 1);
     assert_eq!(m, Measured::Missing("seed 1: a; seed 2: b".into()));
+}
+
+#[test]
+fn the_builds_of_the_runs_are_counted_most_frequent_first() {
+    let base = synthetic().runs[0].clone();
+    let row = |b: &str| RunRow {
+        build: b.into(),
+        ..base.clone()
+    };
+    let runs = vec![row("b"), row("a"), row(""), row("a"), row("b"), row("a")];
+    assert_eq!(
+        builds_of(&runs),
+        vec![
+            ("a".to_string(), 3),
+            ("b".to_string(), 2),
+            ("unrecorded".to_string(), 1)
+        ]
+    );
+    assert!(builds_of(&[]).is_empty());
 }

@@ -3,7 +3,7 @@
 //! the table of runs.
 
 use super::check::{deviation, Check, Measured, Target, Verdict};
-use super::{ValidateError, ValidationReport};
+use super::{RunRow, ValidateError, ValidationReport};
 use std::path::{Component, Path, PathBuf};
 
 /// A number with `digits` significant digits (plain notation for ordinary magnitudes).
@@ -153,6 +153,25 @@ fn check_row(c: &Check) -> String {
     )
 }
 
+/// The builds that wrote `runs` (`summary.json` `rcdem_build`, "unrecorded" when empty) and
+/// how many runs each, the most frequent first (ties by name).
+pub fn builds_of(runs: &[RunRow]) -> Vec<(String, usize)> {
+    let mut out: Vec<(String, usize)> = Vec::new();
+    for x in runs {
+        let b = if x.build.is_empty() {
+            "unrecorded"
+        } else {
+            x.build.as_str()
+        };
+        match out.iter_mut().find(|(k, _)| k == b) {
+            Some((_, n)) => *n += 1,
+            None => out.push((b.to_string(), 1)),
+        }
+    }
+    out.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+    out
+}
+
 /// Sections in order of first appearance among the checks.
 fn sections(r: &ValidationReport) -> Vec<String> {
     let mut out: Vec<String> = Vec::new();
@@ -209,6 +228,22 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
         ));
     }
     s.push_str(".\n\n");
+    let builds = builds_of(&r.runs);
+    if !builds.is_empty() {
+        s.push_str(&format!(
+            "The runs were written by {} ({}; the runs table names each run's).\n\n",
+            if builds.len() == 1 {
+                "one build"
+            } else {
+                "these builds"
+            },
+            builds
+                .iter()
+                .map(|(b, n)| format!("`{b}`: {n} run{}", if *n == 1 { "" } else { "s" }))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
     s.push_str("## Summary\n\n| verdict | checks |\n|---|---|\n");
     for label in ["PASS", "MISS", "NO DATA", "info"] {
         s.push_str(&format!("| {label} | {} |\n", r.count(label)));
