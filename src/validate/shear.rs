@@ -351,7 +351,9 @@ pub fn case_checks(
             },
             None => Target::Info,
         },
-        "Bažant–Sun (1987) FORMULA estimate, not test data (order of magnitude, ±50 %)",
+        "Bažant–Sun (1987) FORMULA estimate, not test data (order of magnitude, ±50 %); the peak is the \
+         run's maximum load, as the tests' maximum load — a beam that re-hardens as a tied arch after its \
+         first diagonal drop counts once the load has fallen 15 % below that maximum or the run completed",
         p,
     )
     .with_detail(pd)
