@@ -228,13 +228,23 @@ fn the_builds_of_the_runs_are_counted_most_frequent_first() {
         ..base.clone()
     };
     let runs = vec![row("b"), row("a"), row(""), row("a"), row("b"), row("a")];
+    // most frequent first, a run without a recorded build left out
     assert_eq!(
         builds_of(&runs),
-        vec![
-            ("a".to_string(), 3),
-            ("b".to_string(), 2),
-            ("unrecorded".to_string(), 1)
-        ]
+        vec![("a".to_string(), 3), ("b".to_string(), 2)]
+    );
+    // a tie goes by name
+    assert_eq!(
+        builds_of(&[row("z"), row("c")]),
+        vec![("c".to_string(), 1), ("z".to_string(), 1)]
+    );
+    // the header names several builds and the runs without one
+    let mut r = synthetic();
+    r.runs = runs;
+    let md = render(&r, Path::new("/r/validation"));
+    assert!(
+        md.contains("The runs were written by these builds (`a`: 3 runs, `b`: 2 runs; 1 run(s) without a recorded build;"),
+        "{md}"
     );
     assert!(builds_of(&[]).is_empty());
 }

@@ -153,16 +153,12 @@ fn check_row(c: &Check) -> String {
     )
 }
 
-/// The builds that wrote `runs` (`summary.json` `rcdem_build`, "unrecorded" when empty) and
-/// how many runs each, the most frequent first (ties by name).
+/// The builds that wrote `runs` (`summary.json` `rcdem_build`) and how many runs each, the
+/// most frequent first (ties by name); runs without a recorded build are left out.
 pub fn builds_of(runs: &[RunRow]) -> Vec<(String, usize)> {
     let mut out: Vec<(String, usize)> = Vec::new();
-    for x in runs {
-        let b = if x.build.is_empty() {
-            "unrecorded"
-        } else {
-            x.build.as_str()
-        };
+    for x in runs.iter().filter(|x| !x.build.is_empty()) {
+        let b = x.build.as_str();
         match out.iter_mut().find(|(k, _)| k == b) {
             Some((_, n)) => *n += 1,
             None => out.push((b.to_string(), 1)),
@@ -231,7 +227,7 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
     let builds = builds_of(&r.runs);
     if !builds.is_empty() {
         s.push_str(&format!(
-            "The runs were written by {} ({}; the runs table names each run's).\n\n",
+            "The runs were written by {} ({}{}; the runs table names each run's).\n\n",
             if builds.len() == 1 {
                 "one build"
             } else {
@@ -241,7 +237,11 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
                 .iter()
                 .map(|(b, n)| format!("`{b}`: {n} run{}", if *n == 1 { "" } else { "s" }))
                 .collect::<Vec<_>>()
-                .join(", ")
+                .join(", "),
+            match r.runs.iter().filter(|x| x.build.is_empty()).count() {
+                0 => String::new(),
+                n => format!("; {n} run(s) without a recorded build"),
+            }
         ));
     }
     s.push_str("## Summary\n\n| verdict | checks |\n|---|---|\n");

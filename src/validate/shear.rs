@@ -459,7 +459,13 @@ pub fn case_checks(
     }
     let line = runs.iter().find_map(|r| {
         let s = r.scenario.as_ref()?;
-        let bar_y = s.reinforcement.iter().map(|b| b.y_mm).reduce(f64::max)?;
+        // to the support at the bar axis; at the bottom face for a beam without bars
+        let bar_y = s
+            .reinforcement
+            .iter()
+            .map(|b| b.y_mm)
+            .reduce(f64::max)
+            .unwrap_or(0.0);
         Some(load_support_line_deg(
             s.loading.span_mm?,
             s.loading.load_spacing_mm?,
@@ -469,7 +475,7 @@ pub fn case_checks(
     });
     if let Some(line) = line {
         d.push_str(&format!(
-            "; the line from a load point on the top face to the support at the bar axis: {line:.1}°"
+            "; the line from a load point on the top face to the support at the bar axis (the bottom face without bars): {line:.1}°"
         ));
     }
     let target = match line {
@@ -485,7 +491,7 @@ pub fn case_checks(
         &format!("{name}: inclination of the main shear-span crack"),
         "°",
         target,
-        "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: from half the inclination of the line from a load point to the support — closer to that line than to a splitting crack along the bar — to 70°, flexural cracks being near vertical; the widest connected crack in the web, above the bar by d/4; the band was 20–70° before session 10, which left out a crack running the whole shear span of these a/d = 3 beams)",
+        "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: from half the inclination of the line from a load point to the support — closer to that line than to a splitting crack along the bar — to the flexural limit, flexural cracks being near vertical; the widest connected crack in the web, above the bar by d/4; the band was 20–70° before session 10, which left out a crack running the whole shear span of these a/d = 3 beams)",
         m,
     )
     .with_detail(d)
