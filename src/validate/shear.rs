@@ -491,7 +491,13 @@ pub fn case_checks(
         &format!("{name}: inclination of the main shear-span crack"),
         "°",
         target,
-        "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: from half the inclination of the line from a load point to the support — closer to that line than to a splitting crack along the bar — to the flexural limit, flexural cracks being near vertical; the widest connected crack in the web, above the bar by d/4; the band was 20–70° before session 10, which left out a crack running the whole shear span of these a/d = 3 beams)",
+        &format!(
+            "§3.2: diagonal (en échelon) crack from the load plate to the support (band and crack reading ours: \
+             from half the inclination of the line from a load point to the support — closer to that line than \
+             to a splitting crack along the bar — to {FLEXURAL_DEG}°, flexural cracks being near vertical; the \
+             widest connected crack in the web, above the bar by d/4; the band was 20–70° before session 10, \
+             which left out a crack running the whole shear span of these a/d = 3 beams)"
+        ),
         m,
     )
     .with_detail(d)
