@@ -197,6 +197,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         local_reverts: outcome.timings.local_reverts,
         stood_relaxed_on: outcome.timings.stood_relaxed_on,
         stood_relaxed: outcome.timings.stood_relaxed,
+        last_resort_steps: outcome.timings.last_resort_steps,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

@@ -132,6 +132,9 @@ pub struct Summary {
     /// tighter tolerance, or at the relaxed state with its own histories (implicit).
     pub stood_relaxed_on: usize,
     pub stood_relaxed: usize,
+    /// Steps taken by the last resort after every control and the dynamic jump had failed, at
+    /// a residual within twice the loose bound (implicit; recorded as loose).
+    pub last_resort_steps: usize,
 }
 
 impl Summary {

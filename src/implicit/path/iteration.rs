@@ -2,6 +2,7 @@
 //! optional Newton tail on the consistent tangent, convergence, stagnation and loose acceptance
 //! (SPEC §5 "Iteration", "Convergence", "Acceleration").
 
+use super::ladder::loose_bound;
 use super::{Converged, State, StepFailure};
 use crate::implicit::anderson::Anderson;
 use crate::implicit::constraint::{Constraint, ControlKind};
@@ -318,8 +319,11 @@ impl State<'_> {
         // cycle just above the tolerance) — provided it improved on a loose starting state:
         // otherwise loose steps pile up, the residual creeping to the bound, and every later step
         // of this control fails (seen on AE8 under CMOD control after cracks spread)
-        let improved = start_res <= self.s.tolerance || best_res < LOOSE_PROGRESS * start_res;
-        if best_res <= LOOSE_FACTOR * self.s.tolerance && improved {
+        // (the last resort of a run asks no progress, within a wider bound: `ladder.rs`)
+        let improved = start_res <= self.s.tolerance
+            || best_res < LOOSE_PROGRESS * start_res
+            || self.last_resort;
+        if best_res <= loose_bound(self.s.tolerance, self.last_resort) && improved {
             // (a loose step keeps the damages its attempt held: an admissible irreversible state
             // whose residual is within the loose bound; they are counted with the released ones)
             self.timings.held_bonds += self.model.held();
@@ -348,7 +352,7 @@ impl State<'_> {
         }
         let (rt, rr) = self.residual_norms();
         let res = rt.max(rr / self.model.mean_radius) / self.f_ref();
-        if res <= LOOSE_FACTOR * self.s.tolerance {
+        if res <= loose_bound(self.s.tolerance, self.last_resort) {
             Ok(Converged {
                 residual: res,
                 loose: c.loose || res > self.s.tolerance,

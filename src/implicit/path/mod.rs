@@ -2,7 +2,7 @@
 //! solves per iteration with one factor, Anderson acceleration, step control with rejection and
 //! halving, control switching, the energy audit and per-step records.
 
-use super::constraint::{most_damaged_opening, Constraint, ControlKind};
+use super::constraint::{most_damaged_opening, ControlKind};
 use super::tangent::Correction;
 use crate::error::SolverError;
 use crate::interaction::Kind;
@@ -12,11 +12,13 @@ use crate::record::StepRecord;
 use crate::scenario::{Control, LoadingKind, Scenario};
 use crate::system::System;
 use faer::Par;
+use ladder::Attempt;
 use std::time::Instant;
 
 mod branch;
 mod iteration;
 mod jump;
+mod ladder;
 mod limits;
 mod settle;
 
@@ -72,6 +74,9 @@ pub struct Settings {
     /// Hold the damage of a bond that flickers between loading and unloading within an attempt
     /// ([`crate::interaction::Interaction::evaluate`]).
     pub hold_flicker: bool,
+    /// A step that no control and no dynamic jump could take is tried once more, as the last
+    /// resort of the run, with a wider loose bound (`ladder.rs`); off = the run ends there.
+    pub last_resort: bool,
     /// Parallelism of the factorization.
     pub par: Par,
 }
@@ -103,6 +108,7 @@ impl Default for Settings {
             jump: JumpLimits::default(),
             consistent_tangent: false,
             hold_flicker: true,
+            last_resort: true,
             par: Par::Seq,
         }
     }
@@ -204,6 +210,9 @@ pub struct Timings {
     /// the relaxed state's histories).
     pub stood_relaxed_on: usize,
     pub stood_relaxed: usize,
+    /// Steps taken by the last resort (`ladder.rs`) after every control and the dynamic jump
+    /// had failed.
+    pub last_resort_steps: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -292,6 +301,9 @@ struct State<'a> {
     /// A jump of this run outlasted the explicit relaxation's cycle limit: the later jumps go
     /// to the preconditioned relaxation at once.
     settle_first: bool,
+    /// The step is the last resort of the run (`ladder.rs`): a wider loose bound, no progress
+    /// asked of a loose step.
+    last_resort: bool,
 }
 
 impl<'a> State<'a> {
@@ -489,6 +501,7 @@ pub fn run(
         size,
         localize_misses: 0,
         settle_first: false,
+        last_resort: false,
     };
     // force scale: a thousandth of the mean contact strength
     st.f_scale = 1e-3 * st.model.mean_contact_strength().unwrap_or(1.0);
@@ -629,7 +642,6 @@ pub fn run(
             }
         }
         let mut last_reason = String::new();
-        let mut accepted = None;
         // crawling: the path has not moved, nor dissipated a tenth of a contact's fracture energy,
         // over the last CRAWL_STEPS steps (the steps collapsed at an instability no control
         // follows): take the dynamic jump at once
@@ -644,94 +656,39 @@ pub fn run(
             last_reason = format!("the path crawled over the last {CRAWL_STEPS} steps");
             history.clear();
         }
-        // the step's own control is halved twice before the others are tried
-        let mut attempts: Vec<(ControlKind, f64, usize)> = if crawling {
-            Vec::new()
-        } else {
-            (0..OWN_HALVINGS.min(settings.max_halvings + 1))
-                .map(|l| (kind_this, dtau, l))
-                .collect()
-        };
-        if crawling {
-            candidates.clear();
-        }
+        // the step's own control is halved twice before the others are tried (a crawling path
+        // tries none of them before its jump; its last resort tries them all)
+        let mut ladder: Vec<Attempt> = (0..OWN_HALVINGS.min(settings.max_halvings + 1))
+            .map(|l| (kind_this, dtau, l))
+            .collect();
         for level in 0..=settings.max_halvings {
             for &(kind, size0) in &candidates {
                 if kind == kind_this && level < OWN_HALVINGS {
                     continue;
                 }
-                attempts.push((kind, size0, level));
+                ladder.push((kind, size0, level));
             }
         }
-        'levels: for &(kind, size0, level) in &attempts {
-            {
-                let size = size0 * 0.5f64.powi(level as i32);
-                let con = match kind {
-                    ControlKind::LoadPoint => Constraint::gauge(kind, &st.model.deflection, n),
-                    ControlKind::Cmod => match &st.model.cmod {
-                        Some(g) => Constraint::gauge(kind, g, n),
-                        None => continue,
-                    },
-                    ControlKind::Local => match most_damaged_opening(st.model) {
-                        Some(i) => Constraint::local(st.model, i),
-                        None => continue,
-                    },
-                    ControlKind::Dissipation => Constraint::Dissipation,
-                };
-                let mut attempt = st.try_step(step, &con, size, &u0, lam0, settings.lock_damage);
-                if matches!(attempt, Err(StepFailure::NoConvergence(_)))
-                    && !settings.lock_damage
-                    && settings.lock_retry
-                {
-                    // competing softening contacts can make the secant iteration cycle: retry
-                    // with damage locked at its running maximum over the iterations (SPEC §5)
-                    st.model.rollback();
-                    st.timings.lock_retries += 1;
-                    attempt = st
-                        .try_step(step, &con, size, &u0, lam0, true)
-                        .and_then(|c| st.unlocked_equilibrium(c));
-                    if attempt.is_ok() {
-                        st.timings.lock_rescues += 1;
-                    }
-                }
-                let attempt = match attempt {
-                    Ok(c) if level < settings.max_halvings && !first => {
-                        st.check_limits(&audit, &u0, lam0).map(|_| c)
-                    }
-                    Ok(c) if !first => st.check_unloading(&u0, lam0).map(|_| c),
-                    other => other,
-                };
-                match attempt {
-                    Ok(c) => {
-                        // competing cracks: prefer the branch on which only the leading crack
-                        // softens and the others unload, when it exists
-                        let c = match st.localize(step, &con, size, &u0, lam0, &audit) {
-                            Some(c2) => c2,
-                            None => c,
-                        };
-                        accepted = Some((c, kind, size));
-                        break 'levels;
-                    }
-                    Err(StepFailure::Fatal(e)) => {
-                        failure = Some(e);
-                        st.model.rollback();
-                        st.u.copy_from_slice(&u0);
-                        st.lam = lam0;
-                        break 'steps;
-                    }
-                    Err(StepFailure::NoConvergence(m)) | Err(StepFailure::Limits(m)) => {
-                        st.timings.rejected_attempts += 1;
-                        last_reason = format!("{} step of size {size:.4e}: {m}", kind.name());
-                        if std::env::var_os("RCDEM_TRACE").is_some() {
-                            eprintln!("step {step}: rejected {last_reason}");
-                        }
-                        st.model.rollback();
-                        st.u.copy_from_slice(&u0);
-                        st.lam = lam0;
-                    }
-                }
-            }
+        let attempts: &[Attempt] = if crawling { &[] } else { &ladder };
+        if crawling {
+            candidates.clear();
         }
+        let accepted = match st.climb(
+            step,
+            attempts,
+            settings,
+            first,
+            &audit,
+            &u0,
+            lam0,
+            &mut last_reason,
+        ) {
+            Ok(a) => a,
+            Err(e) => {
+                failure = Some(e);
+                break 'steps;
+            }
+        };
         let mut jumped = false;
         let (conv, used_kind, used_size) = match accepted {
             Some(a) => a,
@@ -772,17 +729,37 @@ pub fn run(
                             stop_reason = crate::interrupt::STOP_REASON.to_string();
                             break 'steps;
                         }
-                        let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
-                        let why = format!("{last_reason}; dynamic jump failed: {reason}");
-                        failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));
-                        break 'steps;
+                        let mut why = format!("{last_reason}; dynamic jump failed: {reason}");
+                        match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
+                            Ok(Some(a)) => a,
+                            Ok(None) => {
+                                let tried: Vec<ControlKind> =
+                                    candidates.iter().map(|c| c.0).collect();
+                                failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));
+                                break 'steps;
+                            }
+                            Err(e) => {
+                                failure = Some(e);
+                                break 'steps;
+                            }
+                        }
                     }
                 }
             }
             None => {
-                let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
-                failure = Some(no_convergence(step, lam0, &st, &u0, &last_reason, &tried));
-                break 'steps;
+                let mut why = last_reason.clone();
+                match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
+                    Ok(Some(a)) => a,
+                    Ok(None) => {
+                        let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
+                        failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));
+                        break 'steps;
+                    }
+                    Err(e) => {
+                        failure = Some(e);
+                        break 'steps;
+                    }
+                }
             }
         };
         // accept
