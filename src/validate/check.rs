@@ -150,6 +150,36 @@ impl Check {
         self
     }
 
+    /// The same check, passed only when every seed's value meets the target as well as their
+    /// mean (for a quantity whose mean says nothing of its seeds: a 5° and an 85° crack do not
+    /// make a 45° one); the seeds outside the target are named in the detail. Call it after
+    /// [`Check::with_detail`].
+    pub fn for_every_seed(mut self, values: &[(u64, Result<f64, String>)]) -> Check {
+        let outside: Vec<String> = values
+            .iter()
+            .filter_map(|(s, v)| match v {
+                Ok(x) if meets(&self.target, *x) == Some(false) => Some(format!("seed {s}")),
+                _ => None,
+            })
+            .collect();
+        if outside.is_empty() {
+            return self;
+        }
+        if self.verdict == Verdict::Pass {
+            self.verdict = Verdict::Miss;
+        }
+        let note = format!(
+            "every seed must meet the target: {} outside it",
+            outside.join(", ")
+        );
+        self.detail = if self.detail.is_empty() {
+            note
+        } else {
+            format!("{}; {note}", self.detail)
+        };
+        self
+    }
+
     /// The same check with the reproducing commands set.
     pub fn with_commands(mut self, commands: Vec<String>) -> Check {
         self.commands = commands;

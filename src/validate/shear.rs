@@ -496,11 +496,13 @@ pub fn case_checks(
              from half the inclination of the line from a load point to the support — closer to that line than \
              to a splitting crack along the bar — to {FLEXURAL_DEG}°, flexural cracks being near vertical; the \
              widest connected crack in the web, above the bar by d/4; the band was 20–70° before session 10, \
-             which left out a crack running the whole shear span of these a/d = 3 beams)"
+             which left out a crack running the whole shear span of these a/d = 3 beams; every seed's crack \
+             must lie in the band, since session 11)"
         ),
         m,
     )
     .with_detail(d)
+    .for_every_seed(&angle)
     .with_commands(commands);
     why.extend(why_crack(&c));
     out.push(c);
