@@ -17,13 +17,16 @@ use rcdem::validate::{analyse, ValidationReport};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+/// A contact's midpoint, opening (mm) and damage.
+type Contact = ([f64; 2], f64, f64);
+
 const INCLINATION: &str = "d = 60.96 mm: inclination of the main shear-span crack";
 
 /// A contacts file holding one straight crack of open, broken contacts every 2 mm from `from`
 /// at `deg` over `length` mm, plus closed contacts under it (kind 0 = particle–particle).
 fn write_crack(dir: &Path, from: [f64; 2], deg: f64, length: f64) {
     let (c, s) = (deg.to_radians().cos(), deg.to_radians().sin());
-    let mut mids: Vec<([f64; 2], f64, f64)> = (0..=(length / 2.0) as usize)
+    let mut mids: Vec<Contact> = (0..=(length / 2.0) as usize)
         .map(|k| {
             let t = 2.0 * k as f64;
             ([from[0] + t * c, from[1] + t * s], 0.1, 1.0)
@@ -45,7 +48,7 @@ fn write_crack(dir: &Path, from: [f64; 2], deg: f64, length: f64) {
         .unwrap();
         write!(conn, "{} {} ", 2 * k, 2 * k + 1).unwrap();
     }
-    let join = |f: &dyn Fn(&([f64; 2], f64, f64)) -> f64| {
+    let join = |f: &dyn Fn(&Contact) -> f64| {
         mids.iter()
             .map(|m| format!("{}", f(m)))
             .collect::<Vec<_>>()
