@@ -172,3 +172,50 @@ fn an_incomplete_run_needs_a_real_drop_to_have_a_peak() {
     assert!(peak_reached(&seed_run(case, 1, &small_drop, true)));
     assert!(peak_reached(&seed_run(case, 1, &real_drop, false)));
 }
+
+/// A K = 5 beam that cracks without a drop of its load (the stiff bond carries it) and whose
+/// first 10 % drop is its collapse at its maximum (AE10 K = 5 seed 1: 40.84 kN at 1.37 mm,
+/// then 18.2 kN): the bonds are still compared at 1 mm, since every run has left its initial
+/// elastic line long before; a run that ends before it has cracked gives no comparison.
+#[test]
+fn the_bond_comparison_reads_cracking_from_the_stiffness_not_from_a_collapse() {
+    let cases = bosco_cases();
+    let get = |id: &str| cases.iter().find(|c| c.id == id).unwrap().clone();
+    let (ae10, ae10_k5) = (get("ae10"), get("ae10_k5"));
+    // K = 0.001: elastic to 13 kN at 0.15 mm, a drop, then rising on the bar to 41 kN at 2 mm
+    let low = [(0.15, 13.0), (0.17, 11.0), (1.0, 29.5), (2.0, 41.0)];
+    // K = 5: the same elastic line, cracks at 0.15 mm without a drop (secant 30 % below the
+    // initial one by 0.3 mm), collapses at 1.37 mm
+    let high = [
+        (0.15, 13.0),
+        (0.3, 18.2),
+        (1.0, 33.9),
+        (1.37, 40.8),
+        (1.373, 18.2),
+        (1.69, 22.0),
+    ];
+    let runs = vec![
+        seed_run(&ae10, 1, &low, true),
+        seed_run(&ae10, 2, &low, true),
+        seed_run(&ae10_k5, 1, &high, false),
+        seed_run(&ae10_k5, 2, &high, false),
+    ];
+    let r = report("bond-collapse", &[ae10.clone(), ae10_k5.clone()], &runs);
+    let quantity = "AE10: K = 5 over K = 0.001 after cracking";
+    assert_eq!(verdict(&r, quantity), Verdict::Pass);
+    let c = r.checks.iter().find(|c| c.quantity == quantity).unwrap();
+    let ratio = c.measured.value().unwrap();
+    assert!((ratio - 33.9 / 29.5).abs() < 1e-9, "{ratio}");
+    // ... and a K = 5 run that ends at 0.25 mm, before the comparison is past its cracking
+    let short = [(0.15, 13.0), (0.2, 16.0), (0.25, 17.0)];
+    let runs = vec![
+        seed_run(&ae10, 1, &low, true),
+        seed_run(&ae10_k5, 1, &short, false),
+    ];
+    let r = report("bond-short", &[ae10, ae10_k5], &runs);
+    assert!(
+        matches!(verdict(&r, quantity), Verdict::NoData(_)),
+        "{:?}",
+        verdict(&r, quantity)
+    );
+}

@@ -9,7 +9,8 @@ use rcdem::validate::bosco::beam_stiffness;
 use rcdem::validate::calibration::{fracture_energy_n_per_m, modulus_gpa, stress_mpa};
 use rcdem::validate::elastic::poisson;
 use rcdem::validate::metrics::{
-    cracking_load, ductility_ratio, load_at_deflection, max_deflection, peak, work_up_to,
+    cracking_load, cracking_point, ductility_ratio, load_at_deflection, max_deflection, peak,
+    stiffness_loss_point, work_up_to,
 };
 use rcdem::validate::readback::ContactState;
 use rcdem::validate::shear::{
@@ -265,4 +266,25 @@ fn the_diagonal_band_keeps_a_crack_along_the_load_support_line_and_leaves_out_sp
     // a splitting crack along the bar (closer to 0° than to the 18.4° line) and a flexural crack
     assert!(!diagonal(9.0) && !diagonal(80.0), "{lo}–{hi}");
     assert!((lo - 9.22).abs() < 0.01 && hi == 70.0, "{lo}–{hi}");
+}
+
+#[test]
+fn cracking_shows_as_a_loss_of_stiffness_where_the_load_does_not_drop() {
+    // elastic at 100 kN/mm to 0.1 mm; secant 90 kN/mm at 0.2 mm (18 kN: 10 % below exactly,
+    // not more), 80 kN/mm at 0.3 mm (24 kN): the first record more than 10 % below the line
+    let r = curve(&[
+        (0.1, 10.0),
+        (0.2, 18.0),
+        (0.3, 24.0),
+        (1.0, 40.0),
+        (1.01, 18.0),
+    ]);
+    assert_eq!(stiffness_loss_point(&r, 0.1), Some((24.0, 0.3)));
+    // the first 10 % drop below the running maximum is the collapse at 40 kN
+    assert_eq!(cracking_point(&r), Some((40.0, 1.0)));
+    // a response on its elastic line has not cracked
+    assert_eq!(
+        stiffness_loss_point(&curve(&[(0.1, 10.0), (0.2, 20.0)]), 0.1),
+        None
+    );
 }

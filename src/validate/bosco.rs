@@ -343,7 +343,9 @@ fn why_peak(c: &Check, runs: &[&SeedRun], stiffness: &Check) -> Option<Why> {
 pub fn bond_comparison(label: &str, low: &[&SeedRun], high: &[&SeedRun]) -> Check {
     let name = format!("{label}: K = 5 over K = 0.001 after cracking");
     let commands: Vec<String> = low.iter().chain(high).map(|r| r.command.clone()).collect();
-    let source = "§3.1, Fig. 10: K = 5 gives a stiffer response after cracking";
+    let source = "§3.1, Fig. 10: K = 5 gives a stiffer response after cracking (compared at 1 mm, which must be \
+                  1.5 times past the deflection where every run has lost 10 % of its initial stiffness; until \
+                  session 11, past its first 10 % load drop, which a K = 5 beam may first show at its collapse)";
     let all: Vec<&&SeedRun> = low.iter().chain(high).collect();
     if let Some(r) = all.iter().find(|r| r.records.is_empty()) {
         let m = Measured::Missing(format!(
@@ -359,9 +361,16 @@ pub fn bond_comparison(label: &str, low: &[&SeedRun], high: &[&SeedRun]) -> Chec
         .iter()
         .map(|r| metrics::max_deflection(&r.records))
         .fold(f64::INFINITY, f64::min);
+    // where every run has cracked: its response has left the initial elastic line (decision,
+    // session 11: it was the first drop of 10 % below the running maximum, which a K = 5 beam
+    // may first show at its final collapse — AE10 K = 5 seed 1 at 1.37 mm, its maximum — and the
+    // comparison at 1 mm was then refused as "too close to cracking")
     let cracked = all
         .iter()
-        .filter_map(|r| metrics::cracking_point(&r.records).or_else(|| metrics::peak(&r.records)))
+        .filter_map(|r| {
+            metrics::stiffness_loss_point(&r.records, metrics::CRACKED_STIFFNESS_LOSS)
+                .or_else(|| metrics::peak(&r.records))
+        })
         .map(|p| p.1)
         .fold(0.0, f64::max);
     let mean = |runs: &[&SeedRun], f: &dyn Fn(&SeedRun) -> Option<f64>| -> Option<f64> {
@@ -387,9 +396,11 @@ pub fn bond_comparison(label: &str, low: &[&SeedRun], high: &[&SeedRun]) -> Chec
             mean(high, &f),
         )
     };
+    // the deflection the bonds are compared at must be well past cracking
+    let at = reach.min(COMPARE_AT_MM);
     let m = match (lo, hi) {
-        _ if reach < 1.5 * cracked => Measured::Missing(format!(
-            "the runs end at δ = {reach:.3} mm, too close to the cracking deflection {cracked:.3} mm to compare post-cracking responses"
+        _ if at < 1.5 * cracked => Measured::Missing(format!(
+            "the comparison at δ = {at:.3} mm is too close to the cracking deflection {cracked:.3} mm (the runs end at {reach:.3} mm) to compare post-cracking responses"
         )),
         (Some(l), Some(h)) if l > 0.0 => Measured::Value(h / l),
         _ => Measured::Missing(format!("{what} not available for every run")),
@@ -400,6 +411,10 @@ pub fn bond_comparison(label: &str, low: &[&SeedRun], high: &[&SeedRun]) -> Chec
         }
         _ => what,
     };
+    let detail = format!(
+        "{detail}; cracked (every run {:.0} % below its initial stiffness) by δ = {cracked:.3} mm",
+        100.0 * metrics::CRACKED_STIFFNESS_LOSS
+    );
     Check::new(SECTION, &name, "", Target::AtLeast(1.0), source, m)
         .with_detail(detail)
         .with_commands(commands)
