@@ -198,6 +198,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         stood_relaxed_on: outcome.timings.stood_relaxed_on,
         stood_relaxed: outcome.timings.stood_relaxed,
         last_resort_steps: outcome.timings.last_resort_steps,
+        failed_jumps: outcome.timings.failed_jumps,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

@@ -135,6 +135,8 @@ pub struct Summary {
     /// Steps taken by the last resort after every control and the dynamic jump had failed, at
     /// a residual within twice the loose bound (implicit; recorded as loose).
     pub last_resort_steps: usize,
+    /// Dynamic jumps that failed (implicit).
+    pub failed_jumps: usize,
 }
 
 impl Summary {

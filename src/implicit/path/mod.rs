@@ -213,6 +213,8 @@ pub struct Timings {
     /// Steps taken by the last resort (`ladder.rs`) after every control and the dynamic jump
     /// had failed.
     pub last_resort_steps: usize,
+    /// Dynamic jumps that failed (the step then went to the last resort, or the run ended).
+    pub failed_jumps: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -584,6 +586,8 @@ pub fn run(
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
+    // the last step was taken by the last resort (`ladder.rs`)
+    let mut after_last_resort = false;
 
     'steps: for step in 1..=settings.max_steps {
         if crate::interrupt::requested() {
@@ -690,78 +694,92 @@ pub fn run(
             }
         };
         let mut jumped = false;
+        let mut why = last_reason.clone();
+        // after a step of the last resort, a step that no control takes goes to the last resort
+        // before the dynamic jump, which has just failed from the state before (and a failing
+        // jump costs minutes: Bažant–Kazemi d = 60.96 mm seed 2, step 3,154, about 4 min)
+        let mut accepted = accepted;
+        let mut by_last_resort = false;
+        let resorted_first = accepted.is_none() && after_last_resort;
+        if resorted_first {
+            match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
+                Ok(a) => {
+                    by_last_resort = a.is_some();
+                    accepted = a;
+                }
+                Err(e) => {
+                    failure = Some(e);
+                    break 'steps;
+                }
+            }
+        }
         let (conv, used_kind, used_size) = match accepted {
             Some(a) => a,
-            None if auto && settings.snap_through => {
-                // every control failed: the structure snaps through under all of them. Push the
-                // loading plate and relax dynamically to the next equilibrium (SPEC §5: "fail or
-                // jump"); the energy the damping takes is booked separately.
-                let push = positive(last_incr[0], 0.0)
-                    .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
-                let peak = st.peak;
-                let t_jump = Instant::now();
-                let jump = st.snap_through(step, push, peak);
-                st.timings.jumps += t_jump.elapsed().as_secs_f64();
-                match jump {
-                    Ok((cycles, ratio)) => {
-                        jumped = true;
-                        if std::env::var_os("RCDEM_TRACE").is_some() {
-                            eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
+            None => {
+                let mut taken = None;
+                if auto && settings.snap_through {
+                    // every control failed: the structure snaps through under all of them. Push
+                    // the loading plate and relax dynamically to the next equilibrium (SPEC §5:
+                    // "fail or jump"); the energy the damping takes is booked separately.
+                    let push = positive(last_incr[0], 0.0)
+                        .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
+                    let peak = st.peak;
+                    let t_jump = Instant::now();
+                    let jump = st.snap_through(step, push, peak);
+                    st.timings.jumps += t_jump.elapsed().as_secs_f64();
+                    match jump {
+                        Ok((cycles, ratio)) => {
+                            jumped = true;
+                            if std::env::var_os("RCDEM_TRACE").is_some() {
+                                eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
+                            }
+                            taken = Some((
+                                Converged {
+                                    iterations: cycles,
+                                    residual: ratio,
+                                    // a relaxed state that stands above the jump's tolerance
+                                    loose: ratio > settings.jump.tolerance,
+                                },
+                                ControlKind::LoadPoint,
+                                push,
+                            ));
                         }
-                        (
-                            Converged {
-                                iterations: cycles,
-                                residual: ratio,
-                                // a relaxed state that stands above the jump's tolerance
-                                loose: ratio > settings.jump.tolerance,
-                            },
-                            ControlKind::LoadPoint,
-                            push,
-                        )
-                    }
-                    Err(reason) => {
-                        st.model.rollback();
-                        st.u.copy_from_slice(&u0);
-                        st.lam = lam0;
-                        if crate::interrupt::requested() {
-                            // the user stopped the run during the jump: it ends at the last
-                            // converged step, not as a failure
-                            stop_reason = crate::interrupt::STOP_REASON.to_string();
-                            break 'steps;
-                        }
-                        let mut why = format!("{last_reason}; dynamic jump failed: {reason}");
-                        match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
-                            Ok(Some(a)) => a,
-                            Ok(None) => {
-                                let tried: Vec<ControlKind> =
-                                    candidates.iter().map(|c| c.0).collect();
-                                failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));
+                        Err(reason) => {
+                            st.restart_from(&u0, lam0);
+                            if crate::interrupt::requested() {
+                                // the user stopped the run during the jump: it ends at the last
+                                // converged step, not as a failure
+                                stop_reason = crate::interrupt::STOP_REASON.to_string();
                                 break 'steps;
                             }
-                            Err(e) => {
-                                failure = Some(e);
-                                break 'steps;
-                            }
+                            st.timings.failed_jumps += 1;
+                            why = format!("{why}; dynamic jump failed: {reason}");
                         }
                     }
                 }
-            }
-            None => {
-                let mut why = last_reason.clone();
-                match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
-                    Ok(Some(a)) => a,
-                    Ok(None) => {
+                if taken.is_none() && !resorted_first {
+                    match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
+                        Ok(a) => {
+                            by_last_resort = a.is_some();
+                            taken = a;
+                        }
+                        Err(e) => {
+                            failure = Some(e);
+                            break 'steps;
+                        }
+                    }
+                }
+                match taken {
+                    Some(a) => a,
+                    None => {
                         let tried: Vec<ControlKind> = candidates.iter().map(|c| c.0).collect();
                         failure = Some(no_convergence(step, lam0, &st, &u0, &why, &tried));
-                        break 'steps;
-                    }
-                    Err(e) => {
-                        failure = Some(e);
                         break 'steps;
                     }
                 }
             }
         };
+        after_last_resort = by_last_resort;
         // accept
         let d_before: f64 = st.model.dissipated().iter().sum();
         st.model.commit();
