@@ -702,7 +702,7 @@ pub fn run(
         let mut by_last_resort = false;
         let resorted_first = accepted.is_none() && after_last_resort;
         if resorted_first {
-            match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
+            match st.last_resort(step, &ladder, settings, first, &audit, &u0, lam0, &mut why) {
                 Ok(a) => {
                     by_last_resort = a.is_some();
                     accepted = a;
@@ -758,7 +758,9 @@ pub fn run(
                     }
                 }
                 if taken.is_none() && !resorted_first {
-                    match st.last_resort(step, &ladder, settings, &audit, &u0, lam0, &mut why) {
+                    match st
+                        .last_resort(step, &ladder, settings, first, &audit, &u0, lam0, &mut why)
+                    {
                         Ok(a) => {
                             by_last_resort = a.is_some();
                             taken = a;
