@@ -94,7 +94,9 @@ fn a_failed_jump_is_followed_by_the_last_resort() {
     assert!(with.failure.is_none(), "{:?}", with.failure);
     assert_eq!(with.records.len(), 120);
     assert!(with.timings.failed_jumps >= 1);
-    assert_eq!(with.timings.last_resort_steps, with.timings.failed_jumps);
+    // every failed jump is followed by a last-resort step (a step after one may take the last
+    // resort before its jump, without a failed jump: at least as many last-resort steps)
+    assert!(with.timings.last_resort_steps >= with.timings.failed_jumps);
     assert!(with.records.iter().all(|r| r.control != "jump"));
     let ended = without.records.len();
     for (a, b) in without.records.iter().zip(&with.records) {

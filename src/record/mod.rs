@@ -133,7 +133,7 @@ pub struct Summary {
     pub stood_relaxed_on: usize,
     pub stood_relaxed: usize,
     /// Steps taken by the last resort after every control and the dynamic jump had failed, at
-    /// a residual within twice the loose bound (implicit; recorded as loose).
+    /// a residual within twice the loose bound (implicit; loose when above the tolerance).
     pub last_resort_steps: usize,
     /// Dynamic jumps that failed (implicit).
     pub failed_jumps: usize,

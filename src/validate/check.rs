@@ -152,7 +152,9 @@ impl Check {
 
     /// The same check, passed only when every seed's value meets the target as well as their
     /// mean (for a quantity whose mean says nothing of its seeds: a 5° and an 85° crack do not
-    /// make a 45° one); the seeds outside the target are named in the detail. Call it after
+    /// make a 45° one); the seeds outside the target are named in the detail. Seeds without a
+    /// value are left out, as they are of the mean (the detail of [`aggregate`] names them with
+    /// their reason). Call it after
     /// [`Check::with_detail`].
     pub fn for_every_seed(mut self, values: &[(u64, Result<f64, String>)]) -> Check {
         let outside: Vec<String> = values

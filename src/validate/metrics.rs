@@ -80,12 +80,13 @@ pub const CRACKED_STIFFNESS_LOSS: f64 = 0.10;
 
 /// Where the response first leaves its initial elastic line: the first record whose load is
 /// more than `loss` (a fraction) below `k₀ δ`, with `k₀` the secant of the first record (the
-/// first step is elastic); `(load, deflection)` of that record, `None` when it never does. A
+/// first step is elastic; the first record with a positive deflection); `(load, deflection)` of
+/// that record, `None` when it never does. A
 /// crack shows here whether or not the load drops: a stiff bond (K = 5) carries the cracking of
 /// a reinforced beam without the drop [`cracking_point`] waits for, and its first drop of 10 %
 /// can be its final collapse (AE10 with K = 5, seed 1: at its maximum, 40.84 kN at 1.37 mm).
 pub fn stiffness_loss_point(records: &[StepRecord], loss: f64) -> Option<(f64, f64)> {
-    let first = records.iter().find(|r| r.deflection_mm != 0.0)?;
+    let first = records.iter().find(|r| r.deflection_mm > 0.0)?;
     let k0 = first.load_kn / first.deflection_mm;
     if !(k0.is_finite() && k0 > 0.0) {
         return None;

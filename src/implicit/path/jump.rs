@@ -178,7 +178,8 @@ impl State<'_> {
     }
 
     /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage;
-    /// `last_resort`: nothing is tried after it (the run ends if it fails).
+    /// `last_resort`: the jump's last relaxation, nothing of the jump is tried after it (if it
+    /// fails, the step goes to the run's last resort, `ladder.rs`, or the run ends).
     fn relax_explicitly(
         &mut self,
         step: usize,

@@ -19,7 +19,10 @@ pub(super) type Accepted = (Converged, ControlKind, f64);
 /// progress a loose step from a loose state must make, rather than ending there. Seen on AE10
 /// with K = 5, seed 1, at 40.84 kN (1.37 mm): the step's best residual 1.04e-4 F_ref from a
 /// start at 8.7e-5, the loose bound 1e-4, and the run ended at its running maximum. Such steps
-/// are recorded as loose and counted (`last_resort_steps`).
+/// are recorded as loose (when their residual is above the tolerance) and counted
+/// (`last_resort_steps`). Everything an attempt checks with the loose bound uses the wider one
+/// within the last resort: the stagnated residual, the unlocked equilibrium of a damage-locked
+/// step, the attempts of the branch selection.
 pub(super) const LAST_RESORT_FACTOR: f64 = 2.0;
 
 /// The residual bound below which a stagnated step is accepted as loose, in F_ref: the loose

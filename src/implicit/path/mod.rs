@@ -700,7 +700,9 @@ pub fn run(
         // jump costs minutes: Bažant–Kazemi d = 60.96 mm seed 2, step 3,154, about 4 min)
         let mut accepted = accepted;
         let mut by_last_resort = false;
-        let resorted_first = accepted.is_none() && after_last_resort;
+        // (not a crawling step: it asked for the jump, and the last resort would take no-progress
+        // steps in its place)
+        let resorted_first = accepted.is_none() && after_last_resort && !crawling;
         if resorted_first {
             match st.last_resort(step, &ladder, settings, first, &audit, &u0, lam0, &mut why) {
                 Ok(a) => {
