@@ -287,4 +287,8 @@ fn cracking_shows_as_a_loss_of_stiffness_where_the_load_does_not_drop() {
         stiffness_loss_point(&curve(&[(0.1, 10.0), (0.2, 20.0)]), 0.1),
         None
     );
+    // the initial stiffness comes from the first positive deflection (a first record that moved
+    // back a little gave none)
+    let back = curve(&[(-0.001, 0.05), (0.1, 10.0), (0.3, 24.0)]);
+    assert_eq!(stiffness_loss_point(&back, 0.1), Some((24.0, 0.3)));
 }
