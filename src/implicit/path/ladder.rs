@@ -13,6 +13,17 @@ pub(super) type Attempt = (ControlKind, f64, usize);
 /// The accepted attempt: the converged step, its control and its size.
 pub(super) type Accepted = (Converged, ControlKind, f64);
 
+/// Where the attempts of a step start: the step, the settings, whether it is the run's first
+/// step, the energy audit so far and the committed state `(u0, lam0)`.
+pub(super) struct StepStart<'a> {
+    pub step: usize,
+    pub settings: &'a Settings,
+    pub first: bool,
+    pub audit: &'a Audit,
+    pub u0: &'a [f64],
+    pub lam0: f64,
+}
+
 /// The loose bound of the last resort, in multiples of the loose bound of a step
 /// ([`LOOSE_FACTOR`] × tolerance). Decision: a run whose every control and dynamic jump failed
 /// goes on at a step whose residual stagnated within twice the loose bound, without the
@@ -41,18 +52,20 @@ impl State<'_> {
     /// converges (and keeps the step limits) is accepted. `Ok(None)` when none did (the state is
     /// back at the start, `last_reason` says why the last one failed); `Err` on a fatal error of
     /// the linear algebra.
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn climb(
         &mut self,
-        step: usize,
+        start: &StepStart<'_>,
         attempts: &[Attempt],
-        settings: &Settings,
-        first: bool,
-        audit: &Audit,
-        u0: &[f64],
-        lam0: f64,
         last_reason: &mut String,
     ) -> Result<Option<Accepted>, SolverError> {
+        let StepStart {
+            step,
+            settings,
+            first,
+            audit,
+            u0,
+            lam0,
+        } = *start;
         let n = self.n;
         for &(kind, size0, level) in attempts {
             let size = size0 * 0.5f64.powi(level as i32);
@@ -121,40 +134,26 @@ impl State<'_> {
     /// The last resort of a step that no control and no dynamic jump could take: the same
     /// attempts again, a stagnated residual accepted within [`LAST_RESORT_FACTOR`] times the loose
     /// bound and without the progress asked of a loose step from a loose state.
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn last_resort(
         &mut self,
-        step: usize,
+        start: &StepStart<'_>,
         attempts: &[Attempt],
-        settings: &Settings,
-        first: bool,
-        audit: &Audit,
-        u0: &[f64],
-        lam0: f64,
         last_reason: &mut String,
     ) -> Result<Option<Accepted>, SolverError> {
-        if !settings.last_resort {
+        if !start.settings.last_resort {
             return Ok(None);
         }
         self.last_resort = true;
         let mut reason = String::new();
-        let taken = self.climb(
-            step,
-            attempts,
-            settings,
-            first,
-            audit,
-            u0,
-            lam0,
-            &mut reason,
-        );
+        let taken = self.climb(start, attempts, &mut reason);
         self.last_resort = false;
         match &taken {
             Ok(Some((c, kind, size))) => {
                 self.timings.last_resort_steps += 1;
                 if std::env::var_os("RCDEM_TRACE").is_some() {
                     eprintln!(
-                        "step {step}: last resort: {} step of size {size:.4e} at residual {:.3e} F_ref",
+                        "step {}: last resort: {} step of size {size:.4e} at residual {:.3e} F_ref",
+                        start.step,
                         kind.name(),
                         c.residual
                     );

@@ -12,7 +12,7 @@ use crate::record::StepRecord;
 use crate::scenario::{Control, LoadingKind, Scenario};
 use crate::system::System;
 use faer::Par;
-use ladder::Attempt;
+use ladder::{Attempt, StepStart};
 use std::time::Instant;
 
 mod branch;
@@ -677,16 +677,15 @@ pub fn run(
         if crawling {
             candidates.clear();
         }
-        let accepted = match st.climb(
+        let start = StepStart {
             step,
-            attempts,
             settings,
             first,
-            &audit,
-            &u0,
+            audit: &audit,
+            u0: &u0,
             lam0,
-            &mut last_reason,
-        ) {
+        };
+        let accepted = match st.climb(&start, attempts, &mut last_reason) {
             Ok(a) => a,
             Err(e) => {
                 failure = Some(e);
@@ -704,7 +703,7 @@ pub fn run(
         // steps in its place)
         let resorted_first = accepted.is_none() && after_last_resort && !crawling;
         if resorted_first {
-            match st.last_resort(step, &ladder, settings, first, &audit, &u0, lam0, &mut why) {
+            match st.last_resort(&start, &ladder, &mut why) {
                 Ok(a) => {
                     by_last_resort = a.is_some();
                     accepted = a;
@@ -760,9 +759,7 @@ pub fn run(
                     }
                 }
                 if taken.is_none() && !resorted_first {
-                    match st
-                        .last_resort(step, &ladder, settings, first, &audit, &u0, lam0, &mut why)
-                    {
+                    match st.last_resort(&start, &ladder, &mut why) {
                         Ok(a) => {
                             by_last_resort = a.is_some();
                             taken = a;
