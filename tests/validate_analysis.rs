@@ -219,3 +219,47 @@ fn the_bond_comparison_reads_cracking_from_the_stiffness_not_from_a_collapse() {
         verdict(&r, quantity)
     );
 }
+
+/// The cracking guard is applied at the deflection the bonds are compared at (1 mm), not at
+/// the runs' end: runs that all reach 2 mm but of which one cracks (leaves its initial elastic
+/// line by 10 %) only at 0.8 mm are not compared at 1 mm (1 < 1.5 × 0.8), although their end
+/// (2 mm) is well past 1.5 × 0.8. A guard read at the runs' end would compare them.
+#[test]
+fn the_bond_comparison_guards_the_compared_deflection_not_the_runs_end() {
+    let cases = bosco_cases();
+    let get = |id: &str| cases.iter().find(|c| c.id == id).unwrap().clone();
+    let (ae10, ae10_k5) = (get("ae10"), get("ae10_k5"));
+    let early = [(0.15, 13.0), (0.17, 11.0), (1.0, 29.5), (2.0, 41.0)];
+    // elastic (86.7 kN/mm) to 0.7 mm, then its secant falls 10.6 % below the line at 0.8 mm
+    let late = [
+        (0.15, 13.0),
+        (0.7, 60.67),
+        (0.8, 62.0),
+        (1.0, 64.0),
+        (2.0, 70.0),
+    ];
+    let quantity = "AE10: K = 5 over K = 0.001 after cracking";
+    let runs = vec![
+        seed_run(&ae10, 1, &early, true),
+        seed_run(&ae10_k5, 1, &late, true),
+    ];
+    let r = report("bond-at", &[ae10.clone(), ae10_k5.clone()], &runs);
+    match verdict(&r, quantity) {
+        Verdict::NoData(why) => assert!(why.contains("δ = 1.000 mm"), "{why}"),
+        v => panic!("compared although 1 mm is within 1.5 × the cracking at 0.8 mm: {v:?}"),
+    }
+    // the same K = 5 run cracking at 0.6 mm instead (1 ≥ 1.5 × 0.6) is compared
+    let sooner = [
+        (0.15, 13.0),
+        (0.5, 43.33),
+        (0.6, 46.0),
+        (1.0, 64.0),
+        (2.0, 70.0),
+    ];
+    let runs = vec![
+        seed_run(&ae10, 1, &early, true),
+        seed_run(&ae10_k5, 1, &sooner, true),
+    ];
+    let r = report("bond-at-sooner", &[ae10, ae10_k5], &runs);
+    assert_eq!(verdict(&r, quantity), Verdict::Pass);
+}
