@@ -1,7 +1,8 @@
 //! Supports of the bending tests are a hinge and a roller: the support plates turn with the beam
 //! ends (a plate held against rotation would clamp the end through its non-failing ties, and made
 //! the Bosco beams 12 % stiffer than the simply supported beam); the platens of the uniaxial tests
-//! are held against rotation.
+//! are those of a stiff testing machine: the support platen is fixed, the loading platen moves
+//! only along the load (no tilt, no sway).
 
 use rcdem::model::FIXED;
 use rcdem::model::{BodyKind, Model};
@@ -52,7 +53,7 @@ fn uniaxial_platens_do_not_tilt() {
     for (role, fixed) in got {
         match role {
             PlateRole::Support => assert_eq!(fixed, [true; 3]),
-            PlateRole::Load => assert_eq!(fixed, [false; 3]),
+            PlateRole::Load => assert_eq!(fixed, [true, false, true]),
             PlateRole::Roller => panic!("no roller in a uniaxial test"),
         }
     }

@@ -226,8 +226,13 @@ impl Model {
             return Err(ModelError::Invalid("no loading plate".into()));
         }
         // bending supports are a hinge and a roller: the plate turns with the beam end (a plate
-        // held against rotation clamps the end through its non-failing ties); the platens of
-        // the uniaxial tests are held against rotation (no tilting)
+        // held against rotation clamps the end through its non-failing ties); the loading plate
+        // of a bending test is free (the load acts through a hinge). The platens of the uniaxial
+        // tests are those of a stiff testing machine, as the paper's calibration tests whose
+        // boundary particles move at a prescribed velocity: the support platen is fixed, the
+        // loading platen moves only along the load (held against tilt and sway; decision,
+        // session 12 — a free loading platen tilted once the first crack opened on one side, and
+        // the tension block's crack then opened as a hinge: G_t 30.7 N/m against 43.5 held)
         let bending = matches!(
             s.loading.kind,
             LoadingKind::ThreePoint | LoadingKind::FourPoint
@@ -237,7 +242,8 @@ impl Model {
                 (PlateRole::Support, true) => [true, true, false],
                 (PlateRole::Support, false) => [true; 3],
                 (PlateRole::Roller, _) => [false, true, !bending],
-                (PlateRole::Load, _) => [false; 3],
+                (PlateRole::Load, true) => [false; 3],
+                (PlateRole::Load, false) => [true, false, true],
             };
         }
         let dir = match s.loading.kind {
