@@ -36,6 +36,7 @@ fn bazant_kazemi_d81() -> PackingSpec {
         notch: None,
         filler_diameter_mm: 2.0,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates: vec![AggregateSpec {
             min_diameter_mm: 2.0,
             max_diameter_mm: 4.8,
@@ -67,6 +68,7 @@ fn filler_only_block() -> PackingSpec {
         notch: None,
         filler_diameter_mm: 2.0,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates: vec![],
         bars: vec![],
         plates: vec![],

@@ -12,6 +12,7 @@ fn beam(seed: u64, with_aggregates: bool) -> PackingSpec {
         notch: None,
         filler_diameter_mm: 2.0,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates: if with_aggregates {
             vec![AggregateSpec {
                 min_diameter_mm: 2.0,

@@ -14,6 +14,7 @@ fn base() -> PackingSpec {
         notch: None,
         filler_diameter_mm: 2.0,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates: vec![AggregateSpec {
             min_diameter_mm: 4.0,
             max_diameter_mm: 8.0,

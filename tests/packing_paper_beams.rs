@@ -18,6 +18,7 @@ fn beam(l: f64, d: f64, filler: f64, classes: &[(f64, f64, f64)], seed: u64) -> 
         notch: None,
         filler_diameter_mm: filler,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates: classes
             .iter()
             .map(|&(lo, hi, f)| AggregateSpec {

@@ -37,6 +37,7 @@ fn reinforced_beam() -> PackingSpec {
         notch: None,
         filler_diameter_mm: 2.0,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates: vec![AggregateSpec {
             min_diameter_mm: 2.0,
             max_diameter_mm: 4.8,

@@ -29,6 +29,7 @@ fn spec(l: f64, d: f64, filler: f64, aggregates: Vec<AggregateSpec>, seed: u64) 
         notch: None,
         filler_diameter_mm: filler,
         contact_gap_factor: 1.0,
+        area_fraction: None,
         aggregates,
         bars: vec![],
         plates: vec![],

@@ -656,3 +656,15 @@ fn no_panic_on_any_single_bad_value() {
         }
     }
 }
+
+#[test]
+fn area_fraction_outside_its_range() {
+    for bad in ["0.95", "0.5"] {
+        let msg = assert_invalid(
+            Text::base().add("[packing]", &format!("area_fraction = {bad}")),
+            "packing.area_fraction",
+            bad,
+        );
+        assert!(msg.contains("0.8") && msg.contains("0.92"), "{msg}");
+    }
+}

@@ -9,6 +9,12 @@
 //! redone with the shrink that gives `target_inflated_fraction`. Where the fill is crystalline
 //! (no or few aggregates: tangent placement alone reaches φ ≈ 0.88) this drives the shrink to 0:
 //! a filler-only block is placed at full radius and needs no relaxation.
+//!
+//! With a prescribed area fraction (`PackingSpec::area_fraction`, [`compact_to`]) the shrink is
+//! instead found by secant steps on the inflated fraction, the relaxation spreads the overlaps
+//! that fraction needs over the whole assembly, and nothing is taken out: the paper's Bosco beams
+//! (500 aggregates and 3500 fillers of 4 mm in 100 × 700 mm) are at φ ≈ 0.91, well above the
+//! jamming of disordered discs (≈ 0.84), so their discs overlap (decision, session 12).
 
 use super::filler::{tangent_fill, FillParams};
 use super::geometry::Domain;
@@ -156,9 +162,13 @@ pub(crate) fn compact(
     domain: &Domain,
     aggregates: &DiscSet,
     r_f: f64,
+    target: Option<f64>,
     tuning: &PackingTuning,
     rng: &mut ChaCha8Rng,
 ) -> Result<Compacted, PackingError> {
+    if let Some(phi) = target {
+        return compact_to(domain, aggregates, r_f, phi, tuning, rng);
+    }
     let n_agg = aggregates.len();
     let tol = tuning.overlap_tolerance;
     let params = RelaxParams {
@@ -225,6 +235,110 @@ pub(crate) fn compact(
         relax_rebuilds: rebuilds,
         fill_s,
         removed_jammed: removed,
+        max_overlap: out.max_overlap,
+    })
+}
+
+/// Largest overlap `(R_A + R_B − L) / min(R_A, R_B)` a prescribed area fraction may leave.
+/// The paper's Bosco density (φ ≈ 0.91) leaves 23 %; beyond a third of the radius a filler
+/// sits over the centre line of its neighbour's contact and the triangulation stops
+/// describing touching discs.
+pub(crate) const MAX_TARGET_OVERLAP: f64 = 0.3;
+
+/// Fills tried to bring the inflated area fraction within [`TARGET_FRACTION_TOLERANCE`] of the
+/// prescribed one.
+const TARGET_FILLS: usize = 8;
+
+/// How close the inflated area fraction of a fill must come to the prescribed one.
+const TARGET_FRACTION_TOLERANCE: f64 = 0.002;
+
+/// Void elimination to the prescribed area fraction `phi`: fillers placed at `(1 − b) R_f` with
+/// `b` found by secant steps on the inflated fraction `φ_agg + n_f π R_f² / A` (the placed
+/// fraction falls slowly as `b` grows, so the closed-form guess of [`reduced_shrink`] is only the
+/// first step), then inflated to `R_f` and relaxed; the overlaps left are accepted up to
+/// [`MAX_TARGET_OVERLAP`] and no filler is taken out.
+fn compact_to(
+    domain: &Domain,
+    aggregates: &DiscSet,
+    r_f: f64,
+    phi: f64,
+    tuning: &PackingTuning,
+    rng: &mut ChaCha8Rng,
+) -> Result<Compacted, PackingError> {
+    let n_agg = aggregates.len();
+    let area = domain.area();
+    let phi_agg: f64 = aggregates.r.iter().map(|r| PI * r * r).sum::<f64>() / area;
+    if phi <= phi_agg {
+        return Err(PackingError::Impossible(format!(
+            "packing.area_fraction = {phi}: the aggregates alone cover {phi_agg:.3} of the specimen; \
+             the area fraction must exceed it"
+        )));
+    }
+    let fill = |shrink: f64, rng: &mut ChaCha8Rng| {
+        let rho = (1.0 - shrink) * r_f;
+        let mut discs = aggregates.clone();
+        let params = FillParams {
+            rho,
+            jitter: tuning.order_jitter,
+            max_count: (1.2 * area / (PI * rho * rho)) as usize + 16,
+        };
+        let n_f = tangent_fill(domain, &mut discs, params, rng) as f64;
+        let placed = n_f * PI * rho * rho / area;
+        let inflated = phi_agg + n_f * PI * r_f * r_f / area;
+        (discs, placed, inflated)
+    };
+    let t0 = std::time::Instant::now();
+    let mut shrink = tuning.filler_shrink;
+    let (mut discs, placed, mut inflated) = fill(shrink, rng);
+    let mut fills = 1;
+    let mut previous: Option<(f64, f64)> = None;
+    let mut next = reduced_shrink(phi_agg, placed, phi);
+    while (inflated - phi).abs() > TARGET_FRACTION_TOLERANCE && fills < TARGET_FILLS {
+        if let Some((b0, f0)) = previous {
+            if (inflated - f0).abs() > 1e-9 {
+                next = shrink + (phi - inflated) * (shrink - b0) / (inflated - f0);
+            }
+        }
+        previous = Some((shrink, inflated));
+        shrink = next.clamp(0.0, 0.5);
+        let (d, _, f) = fill(shrink, rng);
+        discs = d;
+        inflated = f;
+        fills += 1;
+    }
+    let fill_s = t0.elapsed().as_secs_f64();
+    let (mut x, mut y, mut r) = (discs.x, discs.y, discs.r);
+    for rk in r.iter_mut().skip(n_agg) {
+        *rk = r_f;
+    }
+    let params = RelaxParams {
+        stop: tuning.relax_stop,
+        max_iterations: tuning.relax_max_iterations,
+        skin: tuning.relax_skin * r_f,
+        max_move: tuning.relax_max_move * r_f,
+        stall_window: tuning.relax_stall_window,
+        stall_ratio: tuning.relax_stall_ratio,
+    };
+    let out = relax(domain, &mut x, &mut y, &r, params);
+    if out.max_overlap > MAX_TARGET_OVERLAP {
+        return Err(PackingError::Impossible(format!(
+            "packing.area_fraction = {phi}: the relaxed assembly keeps overlaps of {:.1} % of the \
+             smaller radius (at most {:.0} %); lower the area fraction",
+            100.0 * out.max_overlap,
+            100.0 * MAX_TARGET_OVERLAP
+        )));
+    }
+    Ok(Compacted {
+        x,
+        y,
+        r,
+        n_aggregates: n_agg,
+        shrink,
+        fills,
+        relax_iterations: out.iterations,
+        relax_rebuilds: out.rebuilds,
+        fill_s,
+        removed_jammed: 0,
         max_overlap: out.max_overlap,
     })
 }

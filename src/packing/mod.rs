@@ -77,6 +77,10 @@ pub struct PackingSpec {
     pub filler_diameter_mm: f64,
     /// Triangulation neighbours are in contact where gap ≤ factor · R_min.
     pub contact_gap_factor: f64,
+    /// Void elimination to this total area fraction (aggregates and fillers), the overlaps
+    /// being what the relaxation leaves; `None`: as compact as the relaxation allows within the
+    /// overlap tolerance (SPEC §4.2, φ ≈ 0.83–0.84). See `compact.rs`.
+    pub area_fraction: Option<f64>,
     /// Aggregate classes, largest first or in any order (generation sorts them).
     pub aggregates: Vec<AggregateSpec>,
     pub bars: Vec<BarSpec>,
@@ -257,7 +261,7 @@ pub fn generate_with(
     let mut aggs = grid::DiscSet::new(domain.length, domain.depth, 2.0 * r_f, estimate);
     aggregate::insert_aggregates(&spec.aggregates, &domain, tuning, &mut rng, &mut aggs)?;
     let t1 = Instant::now();
-    let packed = compact::compact(&domain, &aggs, r_f, tuning, &mut rng)?;
+    let packed = compact::compact(&domain, &aggs, r_f, spec.area_fraction, tuning, &mut rng)?;
     let t2 = Instant::now();
     let is_aggregate: Vec<bool> = (0..packed.x.len())
         .map(|k| k < packed.n_aggregates)

@@ -26,6 +26,8 @@ pub struct PackingSummary {
     pub particles_per_class: Vec<usize>,
     /// Area fraction of all particles.
     pub area_fraction: f64,
+    /// The area fraction the void elimination was asked for (`packing.area_fraction`), if any.
+    pub target_area_fraction: Option<f64>,
     pub aggregate_area_fraction: f64,
     pub filler_area_fraction: f64,
     /// Area fraction per aggregate class, in spec order.
@@ -162,6 +164,7 @@ pub fn summarize(spec: &PackingSpec, packing: &Packing) -> PackingSummary {
         fillers: n - aggregates,
         particles_per_class: per_class,
         area_fraction: (agg_area + fill_area) / area,
+        target_area_fraction: spec.area_fraction,
         aggregate_area_fraction: agg_area / area,
         filler_area_fraction: fill_area / area,
         area_fraction_per_class: per_class_area.iter().map(|a| a / area).collect(),
@@ -210,8 +213,14 @@ impl fmt::Display for PackingSummary {
         }
         writeln!(
             f,
-            "  area fraction  {:.3} (aggregates {:.3}, fillers {:.3})",
-            self.area_fraction, self.aggregate_area_fraction, self.filler_area_fraction
+            "  area fraction  {:.3} (aggregates {:.3}, fillers {:.3}){}",
+            self.area_fraction,
+            self.aggregate_area_fraction,
+            self.filler_area_fraction,
+            match self.target_area_fraction {
+                Some(t) => format!(", void elimination to {t}"),
+                None => String::new(),
+            }
         )?;
         writeln!(
             f,

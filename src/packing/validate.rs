@@ -20,6 +20,10 @@ fn positive(name: &str, v: f64) -> Result<(), PackingError> {
 }
 
 /// Specimen, notch and filler.
+/// Range of a prescribed area fraction (`PackingSpec::area_fraction`).
+pub(crate) const MIN_AREA_FRACTION: f64 = 0.80;
+pub(crate) const MAX_AREA_FRACTION: f64 = 0.92;
+
 fn check_specimen(s: &PackingSpec, t: &PackingTuning) -> Result<(), PackingError> {
     positive("specimen length_mm", s.length_mm)?;
     positive("specimen depth_mm", s.depth_mm)?;
@@ -38,6 +42,15 @@ fn check_specimen(s: &PackingSpec, t: &PackingTuning) -> Result<(), PackingError
             "contact_gap_factor = {}: must be ≥ 0",
             s.contact_gap_factor
         ));
+    }
+    if let Some(phi) = s.area_fraction {
+        if !(MIN_AREA_FRACTION..=MAX_AREA_FRACTION).contains(&phi) {
+            return fail(format!(
+                "area_fraction = {phi}: must be in [{MIN_AREA_FRACTION}, {MAX_AREA_FRACTION}] \
+                 (below, the default void elimination is more compact; above, discs overlap by \
+                 more than a quarter of their radius)"
+            ));
+        }
     }
     let estimate = s.length_mm * s.depth_mm / (PI * 0.25 * s.filler_diameter_mm.powi(2));
     if estimate > t.max_particles as f64 {

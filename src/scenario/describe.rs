@@ -63,8 +63,12 @@ impl Scenario {
     fn packing_lines(&self) -> Vec<String> {
         let p = &self.packing;
         let mut v = vec![format!(
-            "packing: filler discs {} mm; contacts between triangulation neighbours with gap ≤ {} × R_min",
+            "packing: filler discs {} mm{}; contacts between triangulation neighbours with gap ≤ {} × R_min",
             short(p.filler_diameter_mm),
+            match p.area_fraction {
+                Some(phi) => format!(", void elimination to an area fraction of {}", short(phi)),
+                None => String::new(),
+            },
             short(p.contact_gap_factor)
         )];
         if p.aggregate.is_empty() {

@@ -72,6 +72,12 @@ pub struct PackingParams {
     /// Triangulation neighbours are in contact where gap ≤ factor · R_min.
     #[serde(default = "default_gap_factor")]
     pub contact_gap_factor: f64,
+    /// Void elimination to this total area fraction of aggregates and fillers (0.80–0.92),
+    /// overlaps tolerated as the relaxation leaves them; absent: as compact as the relaxation
+    /// allows with overlaps ≤ 2 % (φ ≈ 0.83–0.84). The paper's Bosco beams (500 aggregates and
+    /// 3500 fillers of 4 mm in 100 × 700 mm) are at φ ≈ 0.91.
+    #[serde(default)]
+    pub area_fraction: Option<f64>,
     #[serde(default)]
     pub aggregate: Vec<AggregateClass>,
 }

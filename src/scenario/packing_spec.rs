@@ -26,6 +26,7 @@ impl Scenario {
             notch: notch(sp.notch_depth_mm, sp.notch_width_mm),
             filler_diameter_mm: self.packing.filler_diameter_mm,
             contact_gap_factor: self.packing.contact_gap_factor,
+            area_fraction: self.packing.area_fraction,
             aggregates: self.packing.aggregate.iter().map(aggregate_spec).collect(),
             bars: self.reinforcement.iter().map(bar_spec).collect(),
             plates: self.plate_specs(),

@@ -272,6 +272,15 @@ fn packing(c: &Checker, p: &PackingParams, s: &Specimen) -> Check {
         Range::new(Excluded(0.0), Included(5.0)),
         "",
     )?;
+    if let Some(phi) = p.area_fraction {
+        c.number(
+            "packing.area_fraction",
+            phi,
+            Range::new(Included(0.8), Included(0.92)),
+            "the total area fraction of aggregates and fillers after void elimination (omit it \
+             for the default, about 0.83–0.84 with overlaps ≤ 2 %)",
+        )?;
+    }
     let mut total = 0.0;
     let mut parts = Vec::with_capacity(p.aggregate.len());
     for (i, class) in p.aggregate.iter().enumerate() {
