@@ -7,7 +7,10 @@
 use crate::error::{ModelError, PackingError, ScenarioError, SolverError};
 use crate::implicit::{self, Observer, Outcome};
 use crate::model::Model;
-use crate::output::{cracks::write_cracks_svg, curve::write_curve_svg, vtk::VtkSeries};
+use crate::output::{
+    crack_table::write_crack_table, cracks::write_cracks_svg, curve::write_curve_svg,
+    vtk::VtkSeries,
+};
 use crate::packing::{self, Packing, PackingSpec};
 use crate::record::{CurveWriter, StepRecord, Summary};
 use crate::scenario::{Scenario, SolverKind};
@@ -216,6 +219,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     write_curve_svg(&cp, &title, &outcome.records).map_err(io(&cp))?;
     let kp = dir.join("cracks.svg");
     write_cracks_svg(&kp, &model, &outcome.u, &title).map_err(io(&kp))?;
+    let kt = dir.join("cracks.csv");
+    write_crack_table(&kt, &model, &outcome.u).map_err(io(&kt))?;
     if let Some(last) = outcome.records.last() {
         files
             .vtk

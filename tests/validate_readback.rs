@@ -1,11 +1,17 @@
-//! Reading a run folder back: `curve.csv` as written by the record writer, and the contacts of
-//! the last ParaView frame as written by the vtu writer (small notched beam of tests/data).
+//! Reading a run folder back: `curve.csv` as written by the record writer, the contacts of
+//! the last ParaView frame as written by the vtu writer, and `cracks.csv` against that frame
+//! on a cracked state (small notched beam of tests/data).
 
+use rcdem::implicit::path::NoObserver;
+use rcdem::implicit::{run, Settings};
 use rcdem::interaction::Kind;
+use rcdem::output::crack_table::write_crack_table;
 use rcdem::output::vtk::VtkSeries;
 use rcdem::record::{CurveWriter, StepRecord};
 use rcdem::scenario::Scenario;
-use rcdem::validate::readback::{last_contacts_file, read_contacts, read_curve};
+use rcdem::validate::readback::{
+    final_contacts, last_contacts_file, read_contacts, read_crack_table, read_curve,
+};
 use std::path::Path;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -79,5 +85,42 @@ fn the_last_contacts_frame_gives_every_particle_contact() {
         );
         assert_eq!((c.damage, c.opening), (0.0, 0.0));
     }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// `cracks.csv` holds exactly the damaged contacts of the last frame, with the same position,
+/// damage and opening, and the run folder's crack state is read from it when it is there.
+#[test]
+fn the_crack_table_is_the_damaged_part_of_the_last_frame() {
+    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
+    let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
+    let mut settings = Settings::from_scenario(&s, &model);
+    settings.max_steps = 60;
+    let out = run(&mut model, &settings, &mut NoObserver).unwrap();
+    let d = tmp("cracks");
+    let mut series = VtkSeries::new(&d.join("vtk")).unwrap();
+    series.write(60, out.load, &model, &out.u).unwrap();
+    write_crack_table(&d.join("cracks.csv"), &model, &out.u).unwrap();
+    let frame = read_contacts(&last_contacts_file(&d.join("vtk")).unwrap()).unwrap();
+    let damaged: Vec<_> = frame.iter().filter(|c| c.damage > 0.0).collect();
+    let table = read_crack_table(&d.join("cracks.csv")).unwrap();
+    assert!(
+        damaged.len() >= 5,
+        "the state is not cracked: {}",
+        damaged.len()
+    );
+    assert_eq!(table.len(), damaged.len());
+    assert!(table.iter().any(|c| c.opening > 0.0));
+    for (t, f) in table.iter().zip(&damaged) {
+        for k in 0..2 {
+            assert!((t.x[k] - f.x[k]).abs() < 1e-9, "{t:?} {f:?}");
+        }
+        assert!((t.damage - f.damage).abs() <= 1e-12 * f.damage.abs().max(1.0));
+        assert!((t.opening - f.opening).abs() <= 1e-12 * f.opening.abs().max(1e-3));
+    }
+    // the folder's crack state comes from the table; without it, from the frame
+    assert_eq!(final_contacts(&d).unwrap(), table);
+    std::fs::remove_file(d.join("cracks.csv")).unwrap();
+    assert_eq!(final_contacts(&d).unwrap(), frame);
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -1,4 +1,6 @@
-//! Reading a run folder back: `summary.json`, `curve.csv` and the last `vtk/contacts_*.vtu`.
+//! Reading a run folder back: `summary.json`, `curve.csv` and the final crack state, from
+//! `cracks.csv` or, for runs written before it existed (or whose table was removed), the last
+//! `vtk/contacts_*.vtu`.
 //!
 //! The validation reads what `job::run` wrote rather than its return value, so that a run that
 //! failed part-way (its files are kept) is reported the same way as one that completed.
@@ -180,4 +182,41 @@ pub fn read_contacts(path: &Path) -> Result<Vec<ContactState>, ReadError> {
         });
     }
     Ok(out)
+}
+
+/// The `cracks.csv` columns the validation uses.
+#[derive(Debug, Deserialize)]
+struct CrackRow {
+    x_mm: f64,
+    y_mm: f64,
+    damage: f64,
+    crack_opening_mm: f64,
+}
+
+/// Read `cracks.csv` (the damaged particle contacts of a run's final state, see
+/// `output::crack_table`).
+pub fn read_crack_table(path: &Path) -> Result<Vec<ContactState>, ReadError> {
+    let mut reader = csv::Reader::from_path(path).map_err(|e| read_error(path, e))?;
+    let mut out = Vec::new();
+    for (k, row) in reader.deserialize::<CrackRow>().enumerate() {
+        let r = row.map_err(|e| read_error(path, format!("row {}: {e}", k + 1)))?;
+        out.push(ContactState {
+            x: [r.x_mm, r.y_mm],
+            damage: r.damage,
+            opening: r.crack_opening_mm,
+        });
+    }
+    Ok(out)
+}
+
+/// The final crack state of the run in `dir`: its `cracks.csv`, else its last contacts file.
+/// The table holds the damaged contacts only; the contacts file all of them (the undamaged
+/// ones have no damage and no opening, which no crack reading counts).
+pub fn final_contacts(dir: &Path) -> Result<Vec<ContactState>, ReadError> {
+    let table = dir.join("cracks.csv");
+    if table.exists() {
+        read_crack_table(&table)
+    } else {
+        read_contacts(&last_contacts_file(&dir.join("vtk"))?)
+    }
 }

@@ -28,7 +28,7 @@
 use super::calibration::peak_reached;
 use super::cases::{Case, CaseKind};
 use super::check::{aggregate, Check, Measured, Target, Verdict};
-use super::readback::{last_contacts_file, read_contacts, ContactState};
+use super::readback::{final_contacts, ContactState};
 use super::reference::References;
 use super::runs::SeedRun;
 use super::Why;
@@ -260,8 +260,7 @@ pub fn run_indicators(run: &SeedRun, d_mm: f64) -> Result<CrackIndicators, Strin
         (Some(a), Some(b)) => (a, b),
         _ => return Err("the scenario has no span or load spacing".into()),
     };
-    let file = last_contacts_file(&run.dir.join("vtk")).map_err(|e| e.to_string())?;
-    let contacts = read_contacts(&file).map_err(|e| e.to_string())?;
+    let contacts = final_contacts(&run.dir).map_err(|e| e.to_string())?;
     // the bar level plus one filler diameter; the web above the bar axis by a quarter of d
     let bar = s
         .reinforcement
