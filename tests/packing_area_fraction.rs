@@ -71,3 +71,20 @@ fn a_prescribed_area_fraction_is_reached_with_bounded_overlaps() {
     // deterministic
     assert_eq!(generate(&dense).unwrap(), p1);
 }
+
+/// A filler wedged between aggregates can keep an overlap above the bound after the
+/// relaxation (the Bažant–Kazemi d = 40.64 mm beam at 0.90, seed 1: one pair at 30.9 %); it is
+/// taken out and the assembly relaxed again, instead of the packing failing.
+#[test]
+fn a_filler_wedged_above_the_bound_is_taken_out() {
+    let s = rcdem::scenario::Scenario::load(std::path::Path::new(
+        "scenarios/bazant_kazemi_1991/d40.toml",
+    ))
+    .unwrap();
+    let spec = s.packing_spec();
+    assert_eq!(spec.area_fraction, Some(0.90));
+    let (p, report) = rcdem::packing::generate_with(&spec, &Default::default()).unwrap();
+    assert!(report.removed_jammed >= 1, "{report:?}");
+    assert!(max_overlap(&p) <= 0.30 + 1e-9);
+    assert!((phi(&p, &spec) - 0.90).abs() < 0.01);
+}

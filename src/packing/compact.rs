@@ -12,7 +12,8 @@
 //!
 //! With a prescribed area fraction (`PackingSpec::area_fraction`, [`compact_to`]) the shrink is
 //! instead found by secant steps on the inflated fraction, the relaxation spreads the overlaps
-//! that fraction needs over the whole assembly, and nothing is taken out: the paper's Bosco beams
+//! that fraction needs over the whole assembly, and only fillers that stay wedged above
+//! [`MAX_TARGET_OVERLAP`] are taken out: the paper's Bosco beams
 //! (500 aggregates and 3500 fillers of 4 mm in 100 × 700 mm) are at φ ≈ 0.91, well above the
 //! jamming of disordered discs (≈ 0.84), so their discs overlap (decision, session 12).
 
@@ -256,7 +257,8 @@ const TARGET_FRACTION_TOLERANCE: f64 = 0.002;
 /// `b` found by secant steps on the inflated fraction `φ_agg + n_f π R_f² / A` (the placed
 /// fraction falls slowly as `b` grows, so the closed-form guess of [`reduced_shrink`] is only the
 /// first step), then inflated to `R_f` and relaxed; the overlaps left are accepted up to
-/// [`MAX_TARGET_OVERLAP`] and no filler is taken out.
+/// [`MAX_TARGET_OVERLAP`]; a filler that stays wedged above it is taken out (the
+/// Bažant–Kazemi d = 40.64 mm beam at 0.90: one pair at 30.9 % after the first relaxation).
 fn compact_to(
     domain: &Domain,
     aggregates: &DiscSet,
@@ -319,14 +321,27 @@ fn compact_to(
         stall_window: tuning.relax_stall_window,
         stall_ratio: tuning.relax_stall_ratio,
     };
-    let out = relax(domain, &mut x, &mut y, &r, params);
-    if out.max_overlap > MAX_TARGET_OVERLAP {
-        return Err(PackingError::Impossible(format!(
-            "packing.area_fraction = {phi}: the relaxed assembly keeps overlaps of {:.1} % of the \
-             smaller radius (at most {:.0} %); lower the area fraction",
-            100.0 * out.max_overlap,
-            100.0 * MAX_TARGET_OVERLAP
-        )));
+    let mut out = relax(domain, &mut x, &mut y, &r, params);
+    let (mut iterations, mut rebuilds) = (out.iterations, out.rebuilds);
+    // a filler wedged between aggregates can keep an overlap well above the rest: take the
+    // fillers of such pairs out and relax again, as the default does above its tolerance
+    let (mut removed, mut round) = (0, 0);
+    while out.max_overlap > MAX_TARGET_OVERLAP {
+        if round >= tuning.removal_rounds {
+            return Err(PackingError::Impossible(format!(
+                "packing.area_fraction = {phi}: the relaxed assembly keeps overlaps of {:.1} % of \
+                 the smaller radius (at most {:.0} %) after {round} rounds of removing wedged \
+                 fillers; lower the area fraction",
+                100.0 * out.max_overlap,
+                100.0 * MAX_TARGET_OVERLAP
+            )));
+        }
+        round += 1;
+        let drop = jammed_fillers(&x, &y, &r, n_agg, MAX_TARGET_OVERLAP);
+        removed += remove(&mut x, &mut y, &mut r, &drop);
+        out = relax(domain, &mut x, &mut y, &r, params);
+        iterations += out.iterations;
+        rebuilds += out.rebuilds;
     }
     Ok(Compacted {
         x,
@@ -335,10 +350,10 @@ fn compact_to(
         n_aggregates: n_agg,
         shrink,
         fills,
-        relax_iterations: out.iterations,
-        relax_rebuilds: out.rebuilds,
+        relax_iterations: iterations,
+        relax_rebuilds: rebuilds,
         fill_s,
-        removed_jammed: 0,
+        removed_jammed: removed,
         max_overlap: out.max_overlap,
     })
 }
