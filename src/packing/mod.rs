@@ -26,6 +26,9 @@
 //! * the filler shrink 0.085 is lowered when the area fraction predicted after inflation exceeds
 //!   0.838, or when a relaxation stalls (`compact.rs`): disordered discs jam near 0.84 and a
 //!   crystalline (filler-only) fill has no room to inflate;
+//! * `area_fraction` (optional): void elimination to a prescribed area fraction, the overlaps it
+//!   needs spread by the relaxation and accepted up to 30 % (`compact.rs`); the scenarios ask
+//!   for the paper's 0.90, the generator's default stays the jam-limited ≈ 0.84;
 //! * the relaxation is FIRE with the faces and the notch as hard walls (every disc stays fully
 //!   inside), stopping at 1.8 % overlap (`relax.rs`);
 //! * the seed enters a filler-only fill through the first filler's position, not through an
