@@ -253,6 +253,13 @@ const TARGET_FILLS: usize = 8;
 /// How close the inflated area fraction of a fill must come to the prescribed one.
 const TARGET_FRACTION_TOLERANCE: f64 = 0.002;
 
+/// Largest miss of the best fill after [`TARGET_FILLS`] fills before the target is refused.
+const TARGET_FRACTION_MISS: f64 = 0.01;
+
+/// Largest change of the shrink in one secant step (the fills' jitter can make the slope of
+/// two close fills tiny).
+const MAX_SECANT_STEP: f64 = 0.1;
+
 /// Void elimination to the prescribed area fraction `phi`: fillers placed at `(1 − b) R_f` with
 /// `b` found by secant steps on the inflated fraction `φ_agg + n_f π R_f² / A` (the placed
 /// fraction falls slowly as `b` grows, so the closed-form guess of [`reduced_shrink`] is only the
@@ -291,22 +298,35 @@ fn compact_to(
     };
     let t0 = std::time::Instant::now();
     let mut shrink = tuning.filler_shrink;
-    let (mut discs, placed, mut inflated) = fill(shrink, rng);
+    let (mut discs, mut placed, mut inflated) = fill(shrink, rng);
     let mut fills = 1;
+    // the fill closest to the target so far: (miss, discs, shrink)
+    let mut best = ((inflated - phi).abs(), discs.clone(), shrink);
     let mut previous: Option<(f64, f64)> = None;
-    let mut next = reduced_shrink(phi_agg, placed, phi);
     while (inflated - phi).abs() > TARGET_FRACTION_TOLERANCE && fills < TARGET_FILLS {
-        if let Some((b0, f0)) = previous {
-            if (inflated - f0).abs() > 1e-9 {
-                next = shrink + (phi - inflated) * (shrink - b0) / (inflated - f0);
+        // a secant step where the last two fills give a rising slope, else the closed form
+        // from the last fill's placed fraction (the first step, or a noisy slope)
+        let next = match previous {
+            Some((b0, f0)) if (inflated - f0) * (shrink - b0) > 1e-12 => {
+                let step = (phi - inflated) * (shrink - b0) / (inflated - f0);
+                shrink + step.clamp(-MAX_SECANT_STEP, MAX_SECANT_STEP)
             }
-        }
+            _ => reduced_shrink(phi_agg, placed, phi),
+        };
         previous = Some((shrink, inflated));
         shrink = next.clamp(0.0, 0.5);
-        let (d, _, f) = fill(shrink, rng);
-        discs = d;
-        inflated = f;
+        (discs, placed, inflated) = fill(shrink, rng);
         fills += 1;
+        if (inflated - phi).abs() < best.0 {
+            best = ((inflated - phi).abs(), discs.clone(), shrink);
+        }
+    }
+    let (miss, discs, shrink) = best;
+    if miss > TARGET_FRACTION_MISS {
+        return Err(PackingError::Impossible(format!(
+            "packing.area_fraction = {phi}: the void elimination came within {miss:.3} of it \
+             after {fills} fills (at most {TARGET_FRACTION_MISS}); lower the area fraction"
+        )));
     }
     let fill_s = t0.elapsed().as_secs_f64();
     let (mut x, mut y, mut r) = (discs.x, discs.y, discs.r);

@@ -19,11 +19,11 @@ fn positive(name: &str, v: f64) -> Result<(), PackingError> {
     }
 }
 
-/// Specimen, notch and filler.
 /// Range of a prescribed area fraction (`PackingSpec::area_fraction`).
 pub(crate) const MIN_AREA_FRACTION: f64 = 0.80;
 pub(crate) const MAX_AREA_FRACTION: f64 = 0.92;
 
+/// Specimen, notch and filler.
 fn check_specimen(s: &PackingSpec, t: &PackingTuning) -> Result<(), PackingError> {
     positive("specimen length_mm", s.length_mm)?;
     positive("specimen depth_mm", s.depth_mm)?;
@@ -48,7 +48,7 @@ fn check_specimen(s: &PackingSpec, t: &PackingTuning) -> Result<(), PackingError
             return fail(format!(
                 "area_fraction = {phi}: must be in [{MIN_AREA_FRACTION}, {MAX_AREA_FRACTION}] \
                  (below, the default void elimination is more compact; above, discs overlap by \
-                 more than a quarter of their radius)"
+                 up to 30 % of the smaller radius and more)"
             ));
         }
     }

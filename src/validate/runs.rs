@@ -86,7 +86,13 @@ pub fn command(case: &Case, seed: u64, dir: &Path) -> String {
 /// Remove what an earlier run left in `dir`, so that a run that fails early is not read back
 /// with an older run's files.
 fn clear_previous(dir: &Path) {
-    for f in ["summary.json", "curve.csv", "curve.svg", "cracks.svg"] {
+    for f in [
+        "summary.json",
+        "curve.csv",
+        "curve.svg",
+        "cracks.svg",
+        "cracks.csv",
+    ] {
         let _ = std::fs::remove_file(dir.join(f));
     }
     let _ = std::fs::remove_dir_all(dir.join("vtk"));
