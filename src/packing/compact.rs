@@ -153,6 +153,37 @@ fn remove(x: &mut Vec<f64>, y: &mut Vec<f64>, r: &mut Vec<f64>, drop: &[bool]) -
     removed
 }
 
+/// While the relaxation `out` ends above `tol`: take out the fillers of the pairs overlapping
+/// beyond it ([`jammed_fillers`]) and relax again, at most `rounds` times, adding the
+/// relaxations' iterations and rebuilds to `counts`. Returns the last relaxation and the number
+/// of fillers removed, or the last relaxation as the error when the overlap stays above `tol`.
+#[allow(clippy::too_many_arguments)]
+fn remove_wedged(
+    domain: &Domain,
+    [x, y, r]: [&mut Vec<f64>; 3],
+    n_agg: usize,
+    tol: f64,
+    params: RelaxParams,
+    rounds: usize,
+    mut out: super::relax::RelaxOutcome,
+    [iterations, rebuilds]: [&mut usize; 2],
+) -> Result<(super::relax::RelaxOutcome, usize), super::relax::RelaxOutcome> {
+    let mut removed = 0;
+    let mut round = 0;
+    while out.max_overlap > tol {
+        if round >= rounds {
+            return Err(out);
+        }
+        round += 1;
+        let drop = jammed_fillers(x, y, r, n_agg, tol);
+        removed += remove(x, y, r, &drop);
+        out = relax(domain, x, y, r, params);
+        *iterations += out.iterations;
+        *rebuilds += out.rebuilds;
+    }
+    Ok((out, removed))
+}
+
 /// Fill around the aggregates in `aggregates` with fillers of radius `r_f` and compact.
 ///
 /// If a relaxation jams (stalls above the tolerance) with more than
@@ -183,7 +214,7 @@ pub(crate) fn compact(
     let mut shrink = if n_agg > 0 { tuning.filler_shrink } else { 0.0 };
     let (mut fills, mut iterations, mut rebuilds, mut fill_s) = (0, 0, 0, 0.0);
     let mut retries = 0;
-    let (mut x, mut y, mut r, mut out) = loop {
+    let (mut x, mut y, mut r, out) = loop {
         let t0 = std::time::Instant::now();
         let (discs, used) = place_fillers(domain, aggregates, r_f, shrink, tuning, rng, &mut fills);
         fill_s += t0.elapsed().as_secs_f64();
@@ -206,25 +237,26 @@ pub(crate) fn compact(
         retries += 1;
         shrink = (shrink - tuning.shrink_step).max(0.0);
     };
-    let mut removed = 0;
-    let mut round = 0;
-    while out.max_overlap > tol {
-        if round >= tuning.removal_rounds {
-            return Err(PackingError::Impossible(format!(
-                "void elimination: the largest overlap is still {:.2} % of the smaller radius \
-                 after {round} rounds of removing jammed fillers (tolerance {:.2} %); try a \
-                 lower aggregate area_fraction or a smaller filler_diameter_mm",
-                100.0 * out.max_overlap,
-                100.0 * tol
-            )));
-        }
-        round += 1;
-        let drop = jammed_fillers(&x, &y, &r, n_agg, tol);
-        removed += remove(&mut x, &mut y, &mut r, &drop);
-        out = relax(domain, &mut x, &mut y, &r, params);
-        iterations += out.iterations;
-        rebuilds += out.rebuilds;
-    }
+    let (out, removed) = remove_wedged(
+        domain,
+        [&mut x, &mut y, &mut r],
+        n_agg,
+        tol,
+        params,
+        tuning.removal_rounds,
+        out,
+        [&mut iterations, &mut rebuilds],
+    )
+    .map_err(|last| {
+        PackingError::Impossible(format!(
+            "void elimination: the largest overlap is still {:.2} % of the smaller radius \
+             after {} rounds of removing jammed fillers (tolerance {:.2} %); try a \
+             lower aggregate area_fraction or a smaller filler_diameter_mm",
+            100.0 * last.max_overlap,
+            tuning.removal_rounds,
+            100.0 * tol
+        ))
+    })?;
     Ok(Compacted {
         x,
         y,
@@ -341,28 +373,30 @@ fn compact_to(
         stall_window: tuning.relax_stall_window,
         stall_ratio: tuning.relax_stall_ratio,
     };
-    let mut out = relax(domain, &mut x, &mut y, &r, params);
+    let out = relax(domain, &mut x, &mut y, &r, params);
     let (mut iterations, mut rebuilds) = (out.iterations, out.rebuilds);
     // a filler wedged between aggregates can keep an overlap well above the rest: take the
     // fillers of such pairs out and relax again, as the default does above its tolerance
-    let (mut removed, mut round) = (0, 0);
-    while out.max_overlap > MAX_TARGET_OVERLAP {
-        if round >= tuning.removal_rounds {
-            return Err(PackingError::Impossible(format!(
-                "packing.area_fraction = {phi}: the relaxed assembly keeps overlaps of {:.1} % of \
-                 the smaller radius (at most {:.0} %) after {round} rounds of removing wedged \
-                 fillers; lower the area fraction",
-                100.0 * out.max_overlap,
-                100.0 * MAX_TARGET_OVERLAP
-            )));
-        }
-        round += 1;
-        let drop = jammed_fillers(&x, &y, &r, n_agg, MAX_TARGET_OVERLAP);
-        removed += remove(&mut x, &mut y, &mut r, &drop);
-        out = relax(domain, &mut x, &mut y, &r, params);
-        iterations += out.iterations;
-        rebuilds += out.rebuilds;
-    }
+    let (out, removed) = remove_wedged(
+        domain,
+        [&mut x, &mut y, &mut r],
+        n_agg,
+        MAX_TARGET_OVERLAP,
+        params,
+        tuning.removal_rounds,
+        out,
+        [&mut iterations, &mut rebuilds],
+    )
+    .map_err(|last| {
+        PackingError::Impossible(format!(
+            "packing.area_fraction = {phi}: the relaxed assembly keeps overlaps of {:.1} % of \
+             the smaller radius (at most {:.0} %) after {} rounds of removing wedged \
+             fillers; lower the area fraction",
+            100.0 * last.max_overlap,
+            100.0 * MAX_TARGET_OVERLAP,
+            tuning.removal_rounds
+        ))
+    })?;
     Ok(Compacted {
         x,
         y,
