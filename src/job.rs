@@ -133,12 +133,43 @@ impl Observer for Files<'_, '_> {
     }
 }
 
+/// The files a run writes into its folder. [`run`] removes those an earlier run left there
+/// before it starts, so a run that fails or is stopped early is never read back (by a user or
+/// by `rcdem validate`) with an older run's curve, crack table or ParaView frames.
+pub const RUN_FILES: [&str; 8] = [
+    "packing.csv",
+    "packing.json",
+    "packing.svg",
+    "summary.json",
+    "curve.csv",
+    "curve.svg",
+    "cracks.svg",
+    "cracks.csv",
+];
+
+/// Remove what an earlier run left in `dir` ([`RUN_FILES`] and `vtk/`); other files are kept.
+fn clear_previous(dir: &Path) -> Result<(), JobError> {
+    for f in RUN_FILES {
+        let p = dir.join(f);
+        match std::fs::remove_file(&p) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io(&p)(e)),
+            _ => {}
+        }
+    }
+    let v = dir.join("vtk");
+    match std::fs::remove_dir_all(&v) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(io(&v)(e)),
+        _ => Ok(()),
+    }
+}
+
 /// Run a scenario end to end. A solver failure is returned as an error after `summary.json`
 /// (with `completed = false`) and everything before it are on disk.
 pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     let start = Instant::now();
     let dir = opts.out_dir.clone();
     std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+    clear_previous(&dir)?;
     let (spec, p, mut model) = prepare(s)?;
     model.threads = opts.threads.max(1);
     write_packing_files(&dir, &spec, &p)?;

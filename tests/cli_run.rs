@@ -85,6 +85,42 @@ fn run_writes_every_output_file() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
+/// A run into a folder an earlier run used replaces that run's files (a ParaView frame of a
+/// step the new run never reaches must not stay in `vtk/`) and leaves the user's other files.
+#[test]
+fn a_run_into_a_used_folder_clears_the_earlier_runs_files_only() {
+    let out = temp_dir("reuse");
+    std::fs::create_dir_all(out.join("vtk")).unwrap();
+    let stale = out.join("vtk").join("contacts_999999.vtu");
+    std::fs::write(&stale, "an earlier run's frame").unwrap();
+    std::fs::write(out.join("cracks.csv"), "an earlier run's cracks").unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let o = rcdem()
+        .args([
+            "run",
+            "tests/data/notched_beam_small.toml",
+            "--quiet",
+            "--max-deflection-mm",
+            "0.01",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        !stale.exists(),
+        "the earlier run's ParaView frame is still there"
+    );
+    let cracks = std::fs::read_to_string(out.join("cracks.csv")).unwrap();
+    assert!(cracks.starts_with("interaction,"), "{cracks}");
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 #[test]
 fn bad_scenario_exits_non_zero_naming_the_field() {
     let dir = temp_dir("bad");

@@ -83,21 +83,6 @@ pub fn command(case: &Case, seed: u64, dir: &Path) -> String {
     )
 }
 
-/// Remove what an earlier run left in `dir`, so that a run that fails early is not read back
-/// with an older run's files.
-fn clear_previous(dir: &Path) {
-    for f in [
-        "summary.json",
-        "curve.csv",
-        "curve.svg",
-        "cracks.svg",
-        "cracks.csv",
-    ] {
-        let _ = std::fs::remove_file(dir.join(f));
-    }
-    let _ = std::fs::remove_dir_all(dir.join("vtk"));
-}
-
 /// Run `case` with `seed` (the scenario file is read from `root`), reporting steps to `progress`.
 pub fn run_seed(
     case: &Case,
@@ -126,7 +111,6 @@ pub fn run_seed(
         }
     };
     scenario.seed = seed;
-    clear_previous(&dir);
     let mut on_step = |r: &StepRecord, p: f64| {
         if let Some(f) = progress {
             f(&ProgressEvent::Step {
