@@ -22,6 +22,13 @@ fn notched_beam_run(out: &std::path::Path) -> Command {
     c
 }
 
+/// `rcdem run` of the small notched beam into `out`, quiet, stopped at `max_mm` of deflection.
+fn notched_beam_run_to(out: &std::path::Path, max_mm: &str) -> Command {
+    let mut c = notched_beam_run(out);
+    c.args(["--max-deflection-mm", max_mm]);
+    c
+}
+
 fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("rcdem-cli-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -95,18 +102,7 @@ fn a_run_into_a_used_folder_clears_the_earlier_runs_files_only() {
     std::fs::write(&stale, "an earlier run's frame").unwrap();
     std::fs::write(out.join("cracks.csv"), "an earlier run's cracks").unwrap();
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
-    let o = rcdem()
-        .args([
-            "run",
-            "tests/data/notched_beam_small.toml",
-            "--quiet",
-            "--max-deflection-mm",
-            "0.01",
-            "--out",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = notched_beam_run_to(&out, "0.01").output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(
         !stale.exists(),
@@ -146,18 +142,7 @@ fn bad_scenario_exits_non_zero_naming_the_field() {
 #[test]
 fn max_deflection_on_the_command_line_stops_the_run_there_and_is_checked() {
     let out = temp_dir("stop");
-    let o = rcdem()
-        .args([
-            "run",
-            "tests/data/notched_beam_small.toml",
-            "--quiet",
-            "--max-deflection-mm",
-            "0.03",
-            "--out",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = notched_beam_run_to(&out, "0.03").output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
