@@ -665,6 +665,6 @@ fn area_fraction_outside_its_range() {
             "packing.area_fraction",
             bad,
         );
-        assert!(msg.contains("0.92"), "{msg}");
+        assert!(msg.contains("[0.8, 0.92]"), "{msg}");
     }
 }
