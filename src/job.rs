@@ -227,6 +227,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         held_bonds: outcome.timings.held_bonds,
         settled_jumps: outcome.timings.settled_jumps,
         completed_stalls: outcome.timings.completed_stalls,
+        early_completions: outcome.timings.early_completions,
         jump_restarts: outcome.timings.jump_restarts,
         local_reverts: outcome.timings.local_reverts,
         stood_relaxed_on: outcome.timings.stood_relaxed_on,

@@ -75,6 +75,9 @@ fn last_resort_stalls_are_completed_statically() {
             stall_cycles: 300,
             near_miss: 1.0,
             settle_cycles: 0,
+            // the relaxation runs to its stall (from ten times this tolerance, the completion
+            // would finish the jumps before they stall)
+            early_completion: 1.0,
             ..JumpLimits::default()
         },
         6,
@@ -158,4 +161,66 @@ fn a_gaining_preconditioned_relaxation_goes_past_its_cap() {
         "no jump went past the cap: the branch under test was not reached"
     );
     assert_energy(&out);
+}
+
+/// A jump's relaxation is first taken to ten times its tolerance and completed statically from
+/// there (`JumpLimits::early_completion`): on the small notched beam (24 iterations per attempt:
+/// one jump on its softening branch) the jump ends in static equilibrium after 206 cycles and
+/// iterations instead of 682 by a relaxation to the tolerance, and the beam carries the same
+/// peak.
+#[test]
+fn jumps_are_completed_statically_from_the_completion_bound() {
+    let early = solve(JumpLimits::default(), 24, usize::MAX);
+    let late = solve(
+        JumpLimits {
+            early_completion: 1.0,
+            ..JumpLimits::default()
+        },
+        24,
+        usize::MAX,
+    );
+    let cycles = |out: &Outcome| -> usize {
+        out.records
+            .iter()
+            .filter(|r| r.control == "jump")
+            .map(|r| r.iterations)
+            .sum()
+    };
+    eprintln!(
+        "early: {} jumps, {} cycles; {:?}",
+        jumps(&early),
+        cycles(&early),
+        early.timings
+    );
+    eprintln!(
+        "late: {} jumps, {} cycles; {:?}",
+        jumps(&late),
+        cycles(&late),
+        late.timings
+    );
+    assert!(early.completed && late.completed);
+    assert!(
+        early.timings.early_completions > 0,
+        "no jump was completed from the completion bound: the branch under test was not reached"
+    );
+    assert_eq!(late.timings.early_completions, 0);
+    for r in early.records.iter().filter(|r| r.control == "jump") {
+        assert!(
+            r.residual <= 1e-5,
+            "jump {} stood at {:.2e}",
+            r.step,
+            r.residual
+        );
+    }
+    let per_jump = |out: &Outcome| cycles(out) as f64 / jumps(out).max(1) as f64;
+    assert!(
+        per_jump(&early) < per_jump(&late),
+        "{:.0} cycles per jump from the completion bound, {:.0} from the tolerance",
+        per_jump(&early),
+        per_jump(&late)
+    );
+    let peak = |out: &Outcome| out.records.iter().map(|r| r.load_kn).fold(0.0, f64::max);
+    let (p1, p2) = (peak(&early), peak(&late));
+    assert!((p1 - p2).abs() <= 0.01 * p2, "peaks {p1} and {p2}");
+    assert_energy(&early);
 }

@@ -122,6 +122,9 @@ pub struct Summary {
     /// Dynamic jumps whose explicit relaxation ended short of its tolerance and whose static
     /// completion converged (implicit).
     pub completed_stalls: usize,
+    /// Dynamic jumps completed statically from ten times their relaxation's tolerance, before
+    /// the relaxation reached it (implicit).
+    pub early_completions: usize,
     /// Explicit jump relaxations started again with heavier masses after one diverged
     /// (implicit).
     pub jump_restarts: usize,

@@ -30,6 +30,24 @@ pub struct JumpLimits {
     pub settle_cycles: usize,
     /// Cycles without a 1 % better ratio after which the relaxation has stalled (50,000).
     pub stall_cycles: usize,
+    /// The same for the adaptive damping, after which the local damping takes the motion on
+    /// (2,000). On AE10 with K = 5 (seed 1) the adaptive damping of the later jumps reached 1e-2
+    /// in about 550 cycles, then rose to 0.08–0.29 as the crack ran and stayed there to its cap
+    /// of 10,000 cycles, where the local damping brought it to 1e-2 within 4–60 cycles.
+    pub adaptive_stall_cycles: usize,
+    /// The same for the relaxation on of a state whose static completion failed (5,000): it
+    /// only tidies a state that stands anyway. With the full window, the relaxations on of
+    /// Bažant–Kazemi d = 40.64 mm seed 2 on its re-hardening tied arch (steps 1,717–1,722, 0.94
+    /// mm) crept at 7e-4 – 1e-3 for 50,000 cycles each, 52,000–54,000 cycles per jump, and
+    /// stood at about the ratio they started from.
+    pub relax_on_stall_cycles: usize,
+    /// The relaxation is first taken to this multiple of the tolerance (with the kinetic energy
+    /// at that multiple of the stored energy), and its static completion tried from there; the
+    /// relaxation goes on to the tolerance only when that fails (10; at most 1 = off). The
+    /// static completion takes a few secant iterations where the slow tail of the damped
+    /// relaxation takes thousands of cycles (AE10 with K = 5, seed 1: most jumps took 10,000
+    /// cycles of adaptive and 10,000 of local damping before a completion that converged).
+    pub early_completion: f64,
     /// Masses of the first relaxation (Eq. 8 from the secants, at least a tenth of the elastic
     /// stiffness); one that diverges restarts with the elastic masses, then twice those.
     pub masses: crate::explicit::masses::MassScaling,
@@ -44,6 +62,9 @@ impl Default for JumpLimits {
             max_cycles: 400_000,
             settle_cycles: 3_000,
             stall_cycles: 50_000,
+            adaptive_stall_cycles: 2_000,
+            relax_on_stall_cycles: 5_000,
+            early_completion: 10.0,
             masses: crate::explicit::masses::MassScaling::default(),
         }
     }
@@ -237,15 +258,21 @@ impl State<'_> {
             self.evaluate_current(false);
             dy.set_masses(self.model, m, 1.0);
             dy.rest();
-            let cycles = r.cycles;
-            r = relax::relax(
-                self.model,
+            let adaptive_stop = relax::Stop {
+                stall_cycles: limits.adaptive_stall_cycles.min(stop.stall_cycles),
+                ..stop
+            };
+            r = match self.relax_stage(
+                step,
                 &mut dy,
                 &Damping::Adaptive,
-                Some(&loading),
-                &stop,
-            );
-            r.cycles += cycles;
+                &loading,
+                &adaptive_stop,
+                r.cycles,
+            ) {
+                Stage::Completed(done) => return Ok(done),
+                Stage::Relaxed(r) => r,
+            };
             trace_stage(step, "adaptive damping", &r);
             if !r.diverged {
                 break;
@@ -260,10 +287,9 @@ impl State<'_> {
             };
             // where the adaptive damping ended: the histories it committed, the state, the ratio
             let adaptive = (Start::take(self), dy.u.clone(), r);
-            let more = relax::relax(self.model, &mut dy, &local, Some(&loading), &stop);
-            r = relax::Relaxed {
-                cycles: r.cycles + more.cycles,
-                ..more
+            r = match self.relax_stage(step, &mut dy, &local, &loading, &stop, r.cycles) {
+                Stage::Completed(done) => return Ok(done),
+                Stage::Relaxed(r) => r,
             };
             trace_stage(step, "local damping", &r);
             if !r.converged && (r.diverged || r.ratio > adaptive.2.ratio) {
@@ -342,6 +368,7 @@ impl State<'_> {
                 let relaxed = Start::take(self);
                 let tight = relax::Stop {
                     tolerance: limits.tolerance / limits.tighter,
+                    stall_cycles: limits.relax_on_stall_cycles.min(stop.stall_cycles),
                     ..stop
                 };
                 let more = relax::relax(
@@ -379,6 +406,107 @@ impl State<'_> {
                     );
                 }
                 Ok((cycles, r.ratio))
+            }
+        }
+    }
+}
+
+/// How one damping stage of a jump's relaxation ended: completed statically from the completion
+/// bound (cycles plus iterations, residual), or relaxed (to its tolerance or not).
+enum Stage {
+    Completed((usize, f64)),
+    Relaxed(crate::explicit::relax::Relaxed),
+}
+
+impl State<'_> {
+    /// One damping stage of a jump's relaxation under `stop`, after `before` cycles of the
+    /// jump: first to the completion bound ([`JumpLimits::early_completion`]) and the static
+    /// completion tried there, then on to the tolerance within the stage's cycle cap. The
+    /// relaxation to the bound is the start of the one to the tolerance (the same motion), so
+    /// the stage ends as it would without the bound unless the completion converges.
+    fn relax_stage(
+        &mut self,
+        step: usize,
+        dy: &mut crate::explicit::Dynamics,
+        damping: &crate::explicit::Damping,
+        loading: &crate::explicit::loading::Loading,
+        stop: &crate::explicit::relax::Stop,
+        before: usize,
+    ) -> Stage {
+        use crate::explicit::relax::{relax, Relaxed, Stop};
+        let bound = self.s.jump.early_completion;
+        let with_before = |r: Relaxed| Relaxed {
+            cycles: before + r.cycles,
+            ..r
+        };
+        if bound <= 1.0 {
+            return Stage::Relaxed(with_before(relax(
+                self.model,
+                dy,
+                damping,
+                Some(loading),
+                stop,
+            )));
+        }
+        let coarse = Stop {
+            tolerance: bound * stop.tolerance,
+            ..*stop
+        };
+        let r = with_before(relax(self.model, dy, damping, Some(loading), &coarse));
+        if !r.converged {
+            return Stage::Relaxed(r);
+        }
+        trace_stage(step, "to the completion bound", &r);
+        if let Some(done) = self.complete_early(step, dy, &r) {
+            return Stage::Completed(done);
+        }
+        let rest = Stop {
+            max_cycles: stop.max_cycles.saturating_sub(r.cycles - before),
+            ..*stop
+        };
+        let more = relax(self.model, dy, damping, Some(loading), &rest);
+        Stage::Relaxed(Relaxed {
+            cycles: r.cycles + more.cycles,
+            peak_kinetic: r.peak_kinetic.max(more.peak_kinetic),
+            sub_commits: r.sub_commits + more.sub_commits,
+            laws_s: r.laws_s + more.laws_s,
+            integrate_s: r.integrate_s + more.integrate_s,
+            ..more
+        })
+    }
+
+    /// The static completion of a relaxation that reached the completion bound
+    /// ([`JumpLimits::early_completion`]): the secant iteration under the held plate from the
+    /// relaxed state. `Some((cycles + iterations, residual))` when it converged to the step
+    /// tolerance (a loose completion is not taken here: the relaxation goes on); otherwise the
+    /// trial state is rolled back to the histories the relaxation committed, and the relaxation
+    /// goes on from where it is (`dy` is untouched).
+    fn complete_early(
+        &mut self,
+        step: usize,
+        dy: &crate::explicit::Dynamics,
+        r: &crate::explicit::relax::Relaxed,
+    ) -> Option<(usize, f64)> {
+        self.stand_at(&dy.u, r.load);
+        let (u_j, lam_j) = (self.u.clone(), self.lam);
+        let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
+        let done = self.try_step(step, &hold, 0.0, &u_j, lam_j, false);
+        // the factorization of this attempt is not the next step's
+        self.factored_at = None;
+        match done {
+            Ok(c) if !c.loose => {
+                self.timings.early_completions += 1;
+                if std::env::var_os("RCDEM_TRACE").is_some() {
+                    eprintln!(
+                        "jump {step}: completed statically from {:.2e} after {} cycles ({} iterations)",
+                        r.ratio, r.cycles, c.iterations
+                    );
+                }
+                Some((r.cycles + c.iterations, c.residual))
+            }
+            _ => {
+                self.model.rollback();
+                None
             }
         }
     }

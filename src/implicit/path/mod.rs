@@ -200,6 +200,9 @@ pub struct Timings {
     /// Jumps whose explicit relaxation ended short of its tolerance (stalled or at its cycle
     /// cap) and whose static completion converged.
     pub completed_stalls: usize,
+    /// Jumps whose static completion converged from the completion bound of their relaxation
+    /// ([`JumpLimits::early_completion`]), before the relaxation reached its tolerance.
+    pub early_completions: usize,
     /// Explicit jump relaxations started again with heavier masses after one diverged.
     pub jump_restarts: usize,
     /// Jump relaxations whose local-damping stage ended further from equilibrium than the
