@@ -422,8 +422,10 @@ impl State<'_> {
     /// One damping stage of a jump's relaxation under `stop`, after `before` cycles of the
     /// jump: first to the completion bound ([`JumpLimits::early_completion`]) and the static
     /// completion tried there, then on to the tolerance within the stage's cycle cap. The
-    /// relaxation to the bound is the start of the one to the tolerance (the same motion), so
-    /// the stage ends as it would without the bound unless the completion converges.
+    /// relaxation to the bound is the start of the one to the tolerance (the same motion, from
+    /// where it is: only its stall and divergence counts start again after the failed
+    /// completion), so the stage ends much as it would without the bound unless the completion
+    /// converges.
     fn relax_stage(
         &mut self,
         step: usize,
