@@ -35,8 +35,25 @@ fn assert_energy(out: &Outcome) {
     common::assert_energy_with_jumps(&out.records);
 }
 
+fn jump_records(out: &Outcome) -> impl Iterator<Item = &rcdem::record::StepRecord> {
+    out.records.iter().filter(|r| r.control == "jump")
+}
+
 fn jumps(out: &Outcome) -> usize {
-    out.records.iter().filter(|r| r.control == "jump").count()
+    jump_records(out).count()
+}
+
+/// Every jump ended in static equilibrium (its residual at the step tolerance's order), not
+/// standing loose at its relaxation's ratio.
+fn assert_jumps_end_in_equilibrium(out: &Outcome) {
+    for r in jump_records(out) {
+        assert!(
+            r.residual <= 1e-5,
+            "jump {} stood at {:.2e}",
+            r.step,
+            r.residual
+        );
+    }
 }
 
 #[test]
@@ -91,14 +108,7 @@ fn last_resort_stalls_are_completed_statically() {
         "no stalled relaxation was completed statically: the branch under test was not reached"
     );
     assert_eq!(out.timings.settled_jumps, 0);
-    for r in out.records.iter().filter(|r| r.control == "jump") {
-        assert!(
-            r.residual <= 1e-5,
-            "jump {} stood at {:.2e}",
-            r.step,
-            r.residual
-        );
-    }
+    assert_jumps_end_in_equilibrium(&out);
     assert_energy(&out);
 }
 
@@ -155,9 +165,7 @@ fn a_gaining_preconditioned_relaxation_goes_past_its_cap() {
         "a jump fell back to the explicit relaxation"
     );
     assert!(
-        out.records
-            .iter()
-            .any(|r| r.control == "jump" && r.iterations > 30),
+        jump_records(&out).any(|r| r.iterations > 30),
         "no jump went past the cap: the branch under test was not reached"
     );
     assert_energy(&out);
@@ -179,13 +187,7 @@ fn jumps_are_completed_statically_from_the_completion_bound() {
         24,
         usize::MAX,
     );
-    let cycles = |out: &Outcome| -> usize {
-        out.records
-            .iter()
-            .filter(|r| r.control == "jump")
-            .map(|r| r.iterations)
-            .sum()
-    };
+    let cycles = |out: &Outcome| -> usize { jump_records(out).map(|r| r.iterations).sum() };
     eprintln!(
         "early: {} jumps, {} cycles; {:?}",
         jumps(&early),
@@ -204,17 +206,11 @@ fn jumps_are_completed_statically_from_the_completion_bound() {
         "no jump was completed from the completion bound: the branch under test was not reached"
     );
     assert_eq!(late.timings.early_completions, 0);
-    for r in early.records.iter().filter(|r| r.control == "jump") {
-        assert!(
-            r.residual <= 1e-5,
-            "jump {} stood at {:.2e}",
-            r.step,
-            r.residual
-        );
-    }
+    assert_jumps_end_in_equilibrium(&early);
     let per_jump = |out: &Outcome| cycles(out) as f64 / jumps(out).max(1) as f64;
+    // measured 206 against 682: the completion from 1e-2 must save at least half the cycles
     assert!(
-        per_jump(&early) < per_jump(&late),
+        per_jump(&early) < 0.5 * per_jump(&late),
         "{:.0} cycles per jump from the completion bound, {:.0} from the tolerance",
         per_jump(&early),
         per_jump(&late)

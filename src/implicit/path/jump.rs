@@ -331,12 +331,8 @@ impl State<'_> {
                 r.ratio, r.cycles
             ));
         }
-        self.stand_at(&dy.u, r.load);
-        let (u_j, lam_j) = (self.u.clone(), self.lam);
-        let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
-        match self.try_step(step, &hold, 0.0, &u_j, lam_j, false) {
+        match self.complete_statically(step, &dy.u, r.load) {
             Ok(c) => {
-                self.factored_at = None;
                 if !r.converged {
                     self.timings.completed_stalls += 1;
                     if std::env::var_os("RCDEM_TRACE").is_some() {
@@ -477,6 +473,23 @@ impl State<'_> {
         })
     }
 
+    /// The static completion of a relaxed state `(u, λ)`: it stands (evaluated from the
+    /// committed histories) and the secant iteration under the held plate (a load-point step of
+    /// size 0 from it) finishes it. The attempt's factorization is dropped either way: it is
+    /// not that of the next step, nor of a later attempt from the jump's start.
+    fn complete_statically(
+        &mut self,
+        step: usize,
+        u: &[f64],
+        lam: f64,
+    ) -> Result<super::Converged, super::StepFailure> {
+        self.stand_at(u, lam);
+        let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
+        let done = self.try_step(step, &hold, 0.0, u, lam, false);
+        self.factored_at = None;
+        done
+    }
+
     /// The static completion of a relaxation that reached the completion bound
     /// ([`JumpLimits::early_completion`]): the secant iteration under the held plate from the
     /// relaxed state. `Some((cycles + iterations, residual))` when it converged to the step
@@ -489,13 +502,7 @@ impl State<'_> {
         dy: &crate::explicit::Dynamics,
         r: &crate::explicit::relax::Relaxed,
     ) -> Option<(usize, f64)> {
-        self.stand_at(&dy.u, r.load);
-        let (u_j, lam_j) = (self.u.clone(), self.lam);
-        let hold = Constraint::gauge(ControlKind::LoadPoint, &self.model.deflection, self.n);
-        let done = self.try_step(step, &hold, 0.0, &u_j, lam_j, false);
-        // the factorization of this attempt is not the next step's
-        self.factored_at = None;
-        match done {
+        match self.complete_statically(step, &dy.u, r.load) {
             Ok(c) if !c.loose => {
                 self.timings.early_completions += 1;
                 if std::env::var_os("RCDEM_TRACE").is_some() {
