@@ -9,7 +9,7 @@ use crate::implicit::{self, Observer, Outcome};
 use crate::model::Model;
 use crate::output::{
     crack_table::write_crack_table, cracks::write_cracks_svg, curve::write_curve_svg,
-    vtk::VtkSeries,
+    section::write_section_table, vtk::VtkSeries,
 };
 use crate::packing::{self, Packing, PackingSpec};
 use crate::record::{CurveWriter, StepRecord, Summary};
@@ -136,7 +136,7 @@ impl Observer for Files<'_, '_> {
 /// The files a run writes into its folder. [`run`] removes those an earlier run left there
 /// before it starts, so a run that fails or is stopped early is never read back (by a user or
 /// by `rcdem validate`) with an older run's curve, crack table or ParaView frames.
-pub const RUN_FILES: [&str; 8] = [
+pub const RUN_FILES: [&str; 9] = [
     "packing.csv",
     "packing.json",
     "packing.svg",
@@ -145,6 +145,7 @@ pub const RUN_FILES: [&str; 8] = [
     "curve.svg",
     "cracks.svg",
     "cracks.csv",
+    "section.csv",
 ];
 
 /// Remove what an earlier run left in `dir` ([`RUN_FILES`] and `vtk/`); other files are kept.
@@ -253,6 +254,10 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     write_cracks_svg(&kp, &model, &outcome.u, &title).map_err(io(&kp))?;
     let kt = dir.join("cracks.csv");
     write_crack_table(&kt, &model, &outcome.u).map_err(io(&kt))?;
+    if s.loading.kind == crate::scenario::LoadingKind::ThreePoint {
+        let st = dir.join("section.csv");
+        write_section_table(&st, &model, outcome.load).map_err(io(&st))?;
+    }
     if let Some(last) = outcome.records.last() {
         files
             .vtk

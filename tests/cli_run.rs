@@ -49,6 +49,8 @@ fn run_writes_every_output_file() {
         "summary.json",
         "curve.svg",
         "cracks.svg",
+        "cracks.csv",
+        "section.csv",
         "packing.csv",
         "packing.json",
         "packing.svg",
@@ -88,6 +90,40 @@ fn run_writes_every_output_file() {
     assert_eq!(
         curve.lines().count() - 1,
         summary["steps"].as_u64().unwrap() as usize
+    );
+    // section.csv: the crossing interactions carry the section's moment (the last step's
+    // equilibrium), and the cut is through the notch's crack, near mid-span (x = 110)
+    let section = std::fs::read_to_string(out.join("section.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = section
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    let row = |g: &str| {
+        rows.iter()
+            .find(|r| r[2] == g)
+            .unwrap_or_else(|| panic!("no {g} row"))
+    };
+    let closure: f64 = row("interactions")[7].parse().unwrap();
+    assert!((closure - 1.0).abs() < 1e-4, "closure {closure}");
+    let x_cut: f64 = row("section")[0].parse().unwrap();
+    assert!((x_cut - 110.0).abs() < 5.0, "cut at x = {x_cut}");
+    let m: f64 = row("section")[6].parse().unwrap();
+    let load_kn: f64 = curve
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(2)
+        .unwrap()
+        .parse()
+        .unwrap();
+    // M = P/2 (x_cut − 10) left of the load, P/2 (210 − x_cut) right of it
+    let lever = (x_cut - 10.0).min(210.0 - x_cut);
+    assert!(
+        (m - 500.0 * load_kn * lever).abs() < 1e-6 * m,
+        "{m} against {}",
+        500.0 * load_kn * lever
     );
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -3,5 +3,6 @@ pub mod crack_table;
 pub mod cracks;
 pub mod curve;
 pub mod packing;
+pub mod section;
 pub mod svg;
 pub mod vtk;
