@@ -124,3 +124,43 @@ fn the_crack_table_is_the_damaged_part_of_the_last_frame() {
     assert_eq!(final_contacts(&d).unwrap(), frame);
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// `section.csv` of a run comes back into the report's reading: the run of the small notched
+/// beam (no bar) carries its moment by the bonds, with the closure of its last step.
+#[test]
+fn the_section_of_a_run_is_read_back_for_the_report() {
+    use rcdem::validate::bosco::section_reading;
+    use rcdem::validate::cases::{Case, CaseKind};
+    use rcdem::validate::readback::read_section;
+    use rcdem::validate::runs::run_seed;
+    let out = tmp("section");
+    let case = Case::new(
+        "notched",
+        "tests/data/notched_beam_small.toml",
+        CaseKind::Bosco {
+            label: "AE0".into(),
+            k: 0.001,
+        },
+    );
+    let run = run_seed(&case, 1, Path::new("."), &out, None);
+    assert!(run.completed(), "{}", run.status());
+    let rows = read_section(&run.dir)
+        .unwrap()
+        .expect("a three-point beam writes section.csv");
+    let share = |g: &str| rows.iter().find(|r| r.group == g).map(|r| r.share);
+    assert_eq!(share("section"), Some(1.0));
+    let closure = share("interactions").unwrap();
+    assert!((closure - 1.0).abs() < 1e-4, "{closure}");
+    // no bar: the bonds in tension carry more than the whole moment about the top fibre, those
+    // in compression (below it) take some back
+    assert!(share("particle_particle_tension").unwrap() > 1.0);
+    assert!(share("particle_particle_compression").unwrap() < 0.0);
+    assert!(rows.iter().all(|r| !r.group.starts_with("bar_")));
+    let text = section_reading(&run).unwrap();
+    assert!(text.contains("bar joints 0.0 %"), "{text}");
+    assert!(text.contains("closure 1.0000"), "{text}");
+    // a run folder without the table has no reading
+    std::fs::remove_file(run.dir.join("section.csv")).unwrap();
+    assert!(section_reading(&run).is_none());
+    let _ = std::fs::remove_dir_all(&out);
+}

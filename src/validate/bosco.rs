@@ -76,6 +76,57 @@ fn ductility_of(run: &SeedRun) -> Result<f64, String> {
     metrics::ductility_ratio(&run.records).ok_or_else(|| "no steps".to_string())
 }
 
+/// What carried the bending moment across the main crack at the end of a run, read from its
+/// `section.csv` (`output::section`): the shares of the section's moment by interaction kind
+/// (bar joints, bar–particle interfaces, bonds in tension and in compression, plate ties) and the
+/// load the bar joints alone would carry. `None` without the table.
+pub fn section_reading(run: &SeedRun) -> Option<String> {
+    let rows = match super::readback::read_section(&run.dir) {
+        Ok(Some(rows)) => rows,
+        _ => return None,
+    };
+    let last = run.records.last()?;
+    let sum = |prefix: &str, f: fn(&super::readback::SectionRow) -> f64| -> f64 {
+        rows.iter()
+            .filter(|r| r.group.starts_with(prefix))
+            .map(f)
+            .sum::<f64>()
+            + 0.0 // (an empty sum is −0)
+    };
+    let share = |prefix: &str| sum(prefix, |r| r.share);
+    let x_cut = rows.first()?.x_cut_mm;
+    // where the cut lies, and the load at which the bar joints' moment alone would hold a crack
+    // at mid-span (M = P L / 4)
+    let place = match run
+        .scenario
+        .as_ref()
+        .and_then(|s| Some((s.specimen.length_mm, s.loading.span_mm?)))
+    {
+        Some((length, span)) => {
+            let m_bar = sum("bar_bar_", |r| r.moment_n_mm);
+            format!(
+                "cut {:.1} mm from mid-span; the bar joints' moment alone would hold a mid-span crack at {:.2} kN",
+                (x_cut - 0.5 * length).abs(),
+                4.0 * m_bar / span * 1e-3
+            )
+        }
+        None => format!("cut at x = {x_cut:.1} mm"),
+    };
+    Some(format!(
+        "seed {} at δ = {:.2} mm ({:.2} kN): bar joints {:.1} %, bar–particle interfaces {:.1} %, bonds in \
+         tension {:.1} %, in compression {:.1} %, plate ties {:.1} % of the section's moment (closure {:.4}); {place}",
+        run.seed,
+        last.deflection_mm,
+        last.load_kn,
+        100.0 * share("bar_bar_"),
+        100.0 * share("bar_particle_"),
+        100.0 * share("particle_particle_tension"),
+        100.0 * share("particle_particle_compression"),
+        100.0 * share("plate_tie_"),
+        share("interactions"),
+    ))
+}
+
 /// Per-seed values of `f` over `runs`.
 fn per_seed(
     runs: &[&SeedRun],
@@ -206,6 +257,22 @@ pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Ch
         }
         if let Some(p_u) = p_u {
             d.push_str(&format!("; plastic load {:.2} kN", p_u * 1e-3));
+        }
+        // what carries the moment across the main crack at the end (`section.csv`)
+        let sections: Vec<String> = runs.iter().filter_map(|r| section_reading(r)).collect();
+        if !sections.is_empty() {
+            d.push_str(&format!(
+                "; section at the end (section.csv): {}",
+                sections.join("; ")
+            ));
+            context.push_str(&format!(
+                " What carries the moment across the main crack at the end (section.csv; the moments about the \
+                 top fibre at the cut, as shares of P/2 · (x_cut − x_support)): {}. A final load above the bar's \
+                 own capacity at mid-span comes from what the yield of the bar joints does not limit: a crack off \
+                 mid-span (the same moment needs a larger load there), the bar–particle interfaces of the segment \
+                 the crack crosses and the bonds' tension.",
+                sections.join("; ")
+            ));
         }
         let c = Check::new(
             SECTION,

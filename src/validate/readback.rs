@@ -220,3 +220,28 @@ pub fn final_contacts(dir: &Path) -> Result<Vec<ContactState>, ReadError> {
         read_contacts(&last_contacts_file(&dir.join("vtk"))?)
     }
 }
+
+/// One row of `section.csv` (see `output::section`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct SectionRow {
+    pub x_cut_mm: f64,
+    pub group: String,
+    pub fx_n: f64,
+    pub moment_n_mm: f64,
+    pub share: f64,
+}
+
+/// Read `section.csv` of the run in `dir`: `Ok(None)` when the run wrote none (not a
+/// three-point beam, or a run from before it existed).
+pub fn read_section(dir: &Path) -> Result<Option<Vec<SectionRow>>, ReadError> {
+    let path = dir.join("section.csv");
+    if !path.exists() {
+        return Ok(None);
+    }
+    let mut reader = csv::Reader::from_path(&path).map_err(|e| read_error(&path, e))?;
+    let mut out = Vec::new();
+    for (k, row) in reader.deserialize::<SectionRow>().enumerate() {
+        out.push(row.map_err(|e| read_error(&path, format!("row {}: {e}", k + 1)))?);
+    }
+    Ok(Some(out))
+}
