@@ -8,8 +8,11 @@ use crate::error::{ModelError, PackingError, ScenarioError, SolverError};
 use crate::implicit::{self, Observer, Outcome};
 use crate::model::Model;
 use crate::output::{
-    crack_table::write_crack_table, cracks::write_cracks_svg, curve::write_curve_svg,
-    section::write_section_table, vtk::VtkSeries,
+    crack_table::write_crack_table,
+    cracks::write_cracks_svg,
+    curve::write_curve_svg,
+    section::{section_at_main_crack, write_section_table, Section},
+    vtk::VtkSeries,
 };
 use crate::packing::{self, Packing, PackingSpec};
 use crate::record::{CurveWriter, StepRecord, Summary};
@@ -98,6 +101,9 @@ struct Files<'a, 'b> {
     /// The last peak written to the ParaView series.
     vtk_peak: f64,
     peak: f64,
+    /// Three-point bending: the free body at the main crack of the peak state (`section.csv`).
+    sections: bool,
+    peak_section: Option<(usize, Section)>,
     progress: &'b mut Option<Progress<'a>>,
 }
 
@@ -114,6 +120,10 @@ impl Observer for Files<'_, '_> {
             .map_err(|e| SolverError::Output(format!("{}: {e}", self.curve_path.display())))?;
         if new_peak {
             self.peak = r.load_kn;
+            if self.sections {
+                self.peak_section =
+                    section_at_main_crack(model, r.load_kn * 1e3).map(|sec| (r.step, sec));
+            }
         }
         // ParaView: every `vtk_every` steps and at each new peak 2 % above the last one written
         let periodic = self.vtk_every > 0 && r.step.is_multiple_of(self.vtk_every);
@@ -185,6 +195,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         vtk_every: s.solver.vtk_every,
         vtk_peak: 0.0,
         peak: 0.0,
+        sections: s.loading.kind == crate::scenario::LoadingKind::ThreePoint,
+        peak_section: None,
         progress: &mut opts.progress,
     };
     let par = if opts.threads > 1 {
@@ -254,9 +266,17 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     write_cracks_svg(&kp, &model, &outcome.u, &title).map_err(io(&kp))?;
     let kt = dir.join("cracks.csv");
     write_crack_table(&kt, &model, &outcome.u).map_err(io(&kt))?;
-    if s.loading.kind == crate::scenario::LoadingKind::ThreePoint {
+    if let (true, Some(last)) = (files.sections, outcome.records.last()) {
+        let mut states = Vec::new();
+        if let Some((step, sec)) = &files.peak_section {
+            states.push(("peak", *step, sec));
+        }
+        let end = section_at_main_crack(&model, outcome.load);
+        if let Some(sec) = &end {
+            states.push(("end", last.step, sec));
+        }
         let st = dir.join("section.csv");
-        write_section_table(&st, &model, outcome.load).map_err(io(&st))?;
+        write_section_table(&st, &states).map_err(io(&st))?;
     }
     if let Some(last) = outcome.records.last() {
         files

@@ -29,6 +29,19 @@ fn notched_beam_run_to(out: &std::path::Path, max_mm: &str) -> Command {
     c
 }
 
+/// The step of the maximum load in `curve.csv` (the first of equal maxima).
+fn curve_step_of_peak(curve: &str) -> String {
+    let mut best = (f64::NEG_INFINITY, String::new());
+    for l in curve.lines().skip(1) {
+        let c: Vec<&str> = l.split(',').collect();
+        let p: f64 = c[2].parse().unwrap();
+        if p > best.0 {
+            best = (p, c[0].to_string());
+        }
+    }
+    best.1
+}
+
 fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("rcdem-cli-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -91,40 +104,48 @@ fn run_writes_every_output_file() {
         curve.lines().count() - 1,
         summary["steps"].as_u64().unwrap() as usize
     );
-    // section.csv: the crossing interactions carry the section's moment (the last step's
-    // equilibrium), and the cut is through the notch's crack, near mid-span (x = 110)
+    // section.csv: at the peak and at the end the crossing interactions carry the section's
+    // moment (each step's equilibrium), and the cut is through the notch's crack, near mid-span
+    // (x = 110)
     let section = std::fs::read_to_string(out.join("section.csv")).unwrap();
     let rows: Vec<Vec<&str>> = section
         .lines()
         .skip(1)
         .map(|l| l.split(',').collect())
         .collect();
-    let row = |g: &str| {
-        rows.iter()
-            .find(|r| r[2] == g)
-            .unwrap_or_else(|| panic!("no {g} row"))
+    let load_at = |step: &str| -> f64 {
+        let line = curve
+            .lines()
+            .find(|l| l.split(',').next() == Some(step))
+            .unwrap();
+        line.split(',').nth(2).unwrap().parse().unwrap()
     };
-    let closure: f64 = row("interactions")[7].parse().unwrap();
-    assert!((closure - 1.0).abs() < 1e-4, "closure {closure}");
-    let x_cut: f64 = row("section")[0].parse().unwrap();
-    assert!((x_cut - 110.0).abs() < 5.0, "cut at x = {x_cut}");
-    let m: f64 = row("section")[6].parse().unwrap();
-    let load_kn: f64 = curve
-        .lines()
-        .last()
-        .unwrap()
-        .split(',')
-        .nth(2)
-        .unwrap()
-        .parse()
-        .unwrap();
-    // M = P/2 (x_cut − 10) left of the load, P/2 (210 − x_cut) right of it
-    let lever = (x_cut - 10.0).min(210.0 - x_cut);
-    assert!(
-        (m - 500.0 * load_kn * lever).abs() < 1e-6 * m,
-        "{m} against {}",
-        500.0 * load_kn * lever
-    );
+    for (state, step) in [
+        ("peak", curve_step_of_peak(&curve)),
+        ("end", summary["steps"].as_u64().unwrap().to_string()),
+    ] {
+        let row = |g: &str| {
+            rows.iter()
+                .find(|r| r[0] == state && r[4] == g)
+                .unwrap_or_else(|| panic!("no {state} {g} row"))
+        };
+        assert_eq!(
+            row("section")[1],
+            step,
+            "the {state} rows are of step {step}"
+        );
+        let closure: f64 = row("interactions")[9].parse().unwrap();
+        assert!((closure - 1.0).abs() < 1e-4, "{state}: closure {closure}");
+        let x_cut: f64 = row("section")[2].parse().unwrap();
+        assert!((x_cut - 110.0).abs() < 5.0, "{state}: cut at x = {x_cut}");
+        let m: f64 = row("section")[8].parse().unwrap();
+        // M = P/2 (x_cut − 10) left of the load, P/2 (210 − x_cut) right of it
+        let m_beam = 500.0 * load_at(&step) * (x_cut - 10.0).min(210.0 - x_cut);
+        assert!(
+            (m - m_beam).abs() < 1e-6 * m,
+            "{state}: {m} against {m_beam}"
+        );
+    }
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -147,7 +147,15 @@ fn the_section_of_a_run_is_read_back_for_the_report() {
     let rows = read_section(&run.dir)
         .unwrap()
         .expect("a three-point beam writes section.csv");
-    let share = |g: &str| rows.iter().find(|r| r.group == g).map(|r| r.share);
+    assert!(
+        rows.iter().any(|r| r.state == "peak"),
+        "the peak state's rows"
+    );
+    let share = |g: &str| {
+        rows.iter()
+            .find(|r| r.state == "end" && r.group == g)
+            .map(|r| r.share)
+    };
     assert_eq!(share("section"), Some(1.0));
     let closure = share("interactions").unwrap();
     assert!((closure - 1.0).abs() < 1e-4, "{closure}");
@@ -156,11 +164,14 @@ fn the_section_of_a_run_is_read_back_for_the_report() {
     assert!(share("particle_particle_tension").unwrap() > 1.0);
     assert!(share("particle_particle_compression").unwrap() < 0.0);
     assert!(rows.iter().all(|r| !r.group.starts_with("bar_")));
-    let text = section_reading(&run).unwrap();
+    let text = section_reading(&run, "end").unwrap();
+    assert!(section_reading(&run, "peak")
+        .unwrap()
+        .contains("closure 1.0000"));
     assert!(text.contains("bar joints 0.0 %"), "{text}");
     assert!(text.contains("closure 1.0000"), "{text}");
     // a run folder without the table has no reading
     std::fs::remove_file(run.dir.join("section.csv")).unwrap();
-    assert!(section_reading(&run).is_none());
+    assert!(section_reading(&run, "end").is_none());
     let _ = std::fs::remove_dir_all(&out);
 }

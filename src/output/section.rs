@@ -1,5 +1,7 @@
 //! `section.csv` (our addition): what carries the bending moment across the main crack of a
-//! three-point beam — the free body of every body left of a vertical cut through the crack.
+//! three-point beam — the free body of every body left of a vertical cut through the crack, at
+//! the run's maximum load (`state = peak`, the cut through the crack of that state) and at its
+//! end (`end`).
 //!
 //! The cut is the vertical line `x = x_cut` through the contact point of the most opened bond
 //! (committed `max(0, δ_n) · D`) within one beam depth of the loading plate; the *left part* is
@@ -18,7 +20,7 @@
 //! interactions (kind and sign of the normal force: `tension` > 0, `compression` < 0, `unloaded`
 //! = 0, e.g. broken bonds), then `interactions` (their sum) and `section` (the external side):
 //!
-//! `x_cut_mm,y_top_mm,group,interactions,fx_n,fy_n,moment_n_mm,share`
+//! `state,step,x_cut_mm,y_top_mm,group,interactions,fx_n,fy_n,moment_n_mm,share`
 //!
 //! `share` = moment / `M_section`; the `interactions` row's share is the closure (1 at
 //! equilibrium). Geometry is the reference configuration of the small-displacement kinematics.
@@ -30,7 +32,8 @@ use std::io::Write;
 use std::path::Path;
 
 /// The header of `section.csv`.
-pub const HEADER: &str = "x_cut_mm,y_top_mm,group,interactions,fx_n,fy_n,moment_n_mm,share";
+pub const HEADER: &str =
+    "state,step,x_cut_mm,y_top_mm,group,interactions,fx_n,fy_n,moment_n_mm,share";
 
 /// Sign of the normal force of a crossing interaction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -245,46 +248,53 @@ pub fn main_crack_cut(model: &Model) -> Option<(f64, f64)> {
     Some((best.map_or(x_load, |(_, x)| x), y_top))
 }
 
-/// Write `section.csv` of the committed state of `model` under the load factor `lam` (N), cut
-/// through the main crack ([`main_crack_cut`]); nothing when the model has no loading plate.
-pub fn write_section_table(path: &Path, model: &Model, lam: f64) -> std::io::Result<()> {
-    let Some((x_cut, y_top)) = main_crack_cut(model) else {
-        return Ok(());
-    };
-    let sec = free_body(model, lam, x_cut, y_top);
-    let m = sec.section_moment();
-    let share = |v: f64| if m != 0.0 { v / m } else { f64::NAN };
+/// The free body at the main crack ([`main_crack_cut`]) of the committed state of `model` under
+/// the load factor `lam` (N); `None` when the model has no loading plate.
+pub fn section_at_main_crack(model: &Model, lam: f64) -> Option<Section> {
+    let (x_cut, y_top) = main_crack_cut(model)?;
+    Some(free_body(model, lam, x_cut, y_top))
+}
+
+/// Write `section.csv` with the rows of each `(state, step, section)`: `peak` (the state of the
+/// run's maximum load) and `end` (its last converged step).
+pub fn write_section_table(path: &Path, states: &[(&str, usize, &Section)]) -> std::io::Result<()> {
     let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
     writeln!(w, "{HEADER}")?;
-    for s in &sec.shares {
+    for &(state, step, sec) in states {
+        let (x_cut, y_top) = (sec.x_cut, sec.y_top);
+        let lead = format!("{state},{step},{x_cut},{y_top}");
+        let m = sec.section_moment();
+        let share = |v: f64| if m != 0.0 { v / m } else { f64::NAN };
+        for s in &sec.shares {
+            writeln!(
+                w,
+                "{lead},{}_{},{},{},{},{},{}",
+                kind_name(s.kind),
+                s.sign.name(),
+                s.count,
+                s.force[0],
+                s.force[1],
+                s.moment,
+                share(s.moment)
+            )?;
+        }
+        let f = sec.interaction_force();
+        let count: usize = sec.shares.iter().map(|s| s.count).sum();
+        let mi = sec.interaction_moment();
         writeln!(
             w,
-            "{x_cut},{y_top},{}_{},{},{},{},{},{}",
-            kind_name(s.kind),
-            s.sign.name(),
-            s.count,
-            s.force[0],
-            s.force[1],
-            s.moment,
-            share(s.moment)
+            "{lead},interactions,{count},{},{},{mi},{}",
+            f[0],
+            f[1],
+            share(mi)
+        )?;
+        writeln!(
+            w,
+            "{lead},section,,{},{},{m},1",
+            0.0 - sec.external_force[0],
+            0.0 - sec.external_force[1]
         )?;
     }
-    let f = sec.interaction_force();
-    let count: usize = sec.shares.iter().map(|s| s.count).sum();
-    let mi = sec.interaction_moment();
-    writeln!(
-        w,
-        "{x_cut},{y_top},interactions,{count},{},{},{mi},{}",
-        f[0],
-        f[1],
-        share(mi)
-    )?;
-    writeln!(
-        w,
-        "{x_cut},{y_top},section,,{},{},{m},1",
-        0.0 - sec.external_force[0],
-        0.0 - sec.external_force[1]
-    )?;
     w.flush()
 }
 

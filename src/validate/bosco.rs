@@ -76,16 +76,17 @@ fn ductility_of(run: &SeedRun) -> Result<f64, String> {
     metrics::ductility_ratio(&run.records).ok_or_else(|| "no steps".to_string())
 }
 
-/// What carried the bending moment across the main crack at the end of a run, read from its
-/// `section.csv` (`output::section`): the shares of the section's moment by interaction kind
+/// What carried the bending moment across the main crack in a `state` of a run (`peak` or
+/// `end`), read from its `section.csv` (`output::section`): the shares of the section's moment by interaction kind
 /// (bar joints, bar–particle interfaces, bonds in tension and in compression, plate ties) and the
 /// load the bar joints alone would carry. `None` without the table.
-pub fn section_reading(run: &SeedRun) -> Option<String> {
-    let rows = match super::readback::read_section(&run.dir) {
-        Ok(Some(rows)) => rows,
+pub fn section_reading(run: &SeedRun, state: &str) -> Option<String> {
+    let rows: Vec<_> = match super::readback::read_section(&run.dir) {
+        Ok(Some(rows)) => rows.into_iter().filter(|r| r.state == state).collect(),
         _ => return None,
     };
-    let last = run.records.last()?;
+    let step = rows.first()?.step;
+    let last = run.records.iter().find(|r| r.step == step)?;
     let sum = |prefix: &str, f: fn(&super::readback::SectionRow) -> f64| -> f64 {
         rows.iter()
             .filter(|r| r.group.starts_with(prefix))
@@ -259,7 +260,10 @@ pub fn case_checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Ch
             d.push_str(&format!("; plastic load {:.2} kN", p_u * 1e-3));
         }
         // what carries the moment across the main crack at the end (`section.csv`)
-        let sections: Vec<String> = runs.iter().filter_map(|r| section_reading(r)).collect();
+        let sections: Vec<String> = runs
+            .iter()
+            .filter_map(|r| section_reading(r, "end"))
+            .collect();
         if !sections.is_empty() {
             d.push_str(&format!(
                 "; section at the end (section.csv): {}",
@@ -376,7 +380,7 @@ fn why_peak(c: &Check, runs: &[&SeedRun], stiffness: &Check) -> Option<Why> {
                 &format!(
                     "The mean peak is {:+.1} % off. {} Initial stiffness {} ({}). The cracking peak is set by the \
                      contact strengths and the network (compare the calibration σ_t); the reinforced peaks add the bar \
-                     yield force and the bond stiffness K through the lever arm.{}",
+                     yield force and the bond stiffness K through the lever arm.{}{}",
                     100.0 * deviation(m, reference),
                     if incomplete.is_empty() {
                         "All runs completed.".to_string()
@@ -396,6 +400,19 @@ fn why_peak(c: &Check, runs: &[&SeedRun], stiffness: &Check) -> Option<Why> {
                             100.0 * deviation(reference, p_u * 1e-3)
                         ),
                         None => String::new(),
+                    },
+                    {
+                        let at_peak: Vec<String> =
+                            runs.iter().filter_map(|r| section_reading(r, "peak")).collect();
+                        if at_peak.is_empty() {
+                            String::new()
+                        } else {
+                            format!(
+                                " What carried the moment across the main crack at the peak (section.csv; moments about \
+                                 the top fibre at the cut, as shares of P/2 · (x_cut − x_support)): {}.",
+                                at_peak.join("; ")
+                            )
+                        }
                     }
                 ),
             ))

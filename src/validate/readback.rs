@@ -224,6 +224,9 @@ pub fn final_contacts(dir: &Path) -> Result<Vec<ContactState>, ReadError> {
 /// One row of `section.csv` (see `output::section`).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct SectionRow {
+    /// `peak` or `end`.
+    pub state: String,
+    pub step: usize,
     pub x_cut_mm: f64,
     pub group: String,
     pub fx_n: f64,
