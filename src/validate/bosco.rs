@@ -77,9 +77,10 @@ fn ductility_of(run: &SeedRun) -> Result<f64, String> {
 }
 
 /// What carried the bending moment across the main crack in a `state` of a run (`peak` or
-/// `end`), read from its `section.csv` (`output::section`): the shares of the section's moment by interaction kind
-/// (bar joints, bar–particle interfaces, bonds in tension and in compression, plate ties) and the
-/// load the bar joints alone would carry. `None` without the table.
+/// `end`), read from its `section.csv` (`output::section`): the shares of the section's moment
+/// by interaction kind (bar joints, bar–particle interfaces, bonds in tension and in
+/// compression, plate ties), where the cut lies, and the load at which the bar joints' moment
+/// alone would hold a crack at mid-span. `None` without the table or its step's record.
 pub fn section_reading(run: &SeedRun, state: &str) -> Option<String> {
     let rows: Vec<_> = match super::readback::read_section(&run.dir) {
         Ok(Some(rows)) => rows.into_iter().filter(|r| r.state == state).collect(),
