@@ -220,3 +220,39 @@ fn jumps_are_completed_statically_from_the_completion_bound() {
     assert!((p1 - p2).abs() <= 0.01 * p2, "peaks {p1} and {p2}");
     assert_energy(&early);
 }
+
+/// The jump's last relaxation (here every jump's: the first relaxation has one cycle and the
+/// preconditioned one none) keeps the adaptive damping to the full stall window, whatever
+/// `adaptive_stall_cycles` says: the early hand-over to the local damping is a speed-up of the
+/// first relaxation only. Before, a last relaxation handed over after 2,000 cycles and ended the
+/// run where the full window had gone through (AE10 seed 1 at f2630af, 1.86 mm: the local
+/// damping ended at 2.3e-2 after 52,139 cycles). Both runs take the same path to the last bit.
+#[test]
+fn the_last_relaxation_keeps_the_adaptive_damping_to_its_stall() {
+    let limits = |adaptive_stall_cycles| JumpLimits {
+        tolerance: 1e-9,
+        stall_cycles: 300,
+        near_miss: 1.0,
+        settle_cycles: 0,
+        early_completion: 1.0,
+        adaptive_stall_cycles,
+        ..JumpLimits::default()
+    };
+    let early = solve(limits(1), 6, 1);
+    let full = solve(limits(300), 6, 1);
+    eprintln!("{} jumps; {:?}", jumps(&early), early.timings);
+    assert!(
+        jumps(&early) > 0,
+        "no jump: the branch under test was not reached"
+    );
+    assert_eq!(early.timings.settled_jumps, 0);
+    assert_eq!(early.records.len(), full.records.len());
+    for (a, b) in early.records.iter().zip(&full.records) {
+        assert_eq!(
+            (a.load_kn, a.deflection_mm, a.iterations),
+            (b.load_kn, b.deflection_mm, b.iterations),
+            "step {}",
+            a.step
+        );
+    }
+}

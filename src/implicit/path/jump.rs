@@ -33,7 +33,10 @@ pub struct JumpLimits {
     /// The same for the adaptive damping, after which the local damping takes the motion on
     /// (2,000). On AE10 with K = 5 (seed 1) the adaptive damping of the later jumps reached 1e-2
     /// in about 550 cycles, then rose to 0.08–0.29 as the crack ran and stayed there to its cap
-    /// of 10,000 cycles, where the local damping brought it to 1e-2 within 4–60 cycles.
+    /// of 10,000 cycles, where the local damping brought it to 1e-2 within 4–60 cycles. The
+    /// jump's last relaxation (after the preconditioned one failed) keeps the full
+    /// `stall_cycles` window: on the small notched beam with a one-cycle hand-over every such
+    /// jump failed (32 of 32), with the full window they go through.
     pub adaptive_stall_cycles: usize,
     /// The same for the relaxation on of a state whose static completion failed (5,000): it
     /// only tidies a state that stands anyway. With the full window, the relaxations on of
@@ -258,8 +261,18 @@ impl State<'_> {
             self.evaluate_current(false);
             dy.set_masses(self.model, m, 1.0);
             dy.rest();
+            // the adaptive damping hands the motion to the local damping after
+            // `adaptive_stall_cycles` without progress; the jump's last relaxation keeps it to
+            // the full stall window (AE10 seed 1 at f2630af, step 1,269, 41.38 kN: the local
+            // damping ended at 2.3e-2 after 52,139 cycles, the completion failed and the run
+            // ended there, where the build before the early hand-over had completed the run)
+            let adaptive_stall = if last_resort {
+                stop.stall_cycles
+            } else {
+                limits.adaptive_stall_cycles.min(stop.stall_cycles)
+            };
             let adaptive_stop = relax::Stop {
-                stall_cycles: limits.adaptive_stall_cycles.min(stop.stall_cycles),
+                stall_cycles: adaptive_stall,
                 ..stop
             };
             r = match self.relax_stage(
