@@ -26,6 +26,7 @@
 //! equilibrium). Geometry is the reference configuration of the small-displacement kinematics.
 
 use super::vtk::crack_opening;
+use crate::interaction::particle_particle::DiscPair;
 use crate::interaction::{Interaction, Kind};
 use crate::model::{BodyKind, Model, FIXED};
 use std::io::Write;
@@ -238,9 +239,9 @@ pub fn main_crack_cut(model: &Model) -> Option<(f64, f64)> {
         }
         let w = crack_opening(&i.committed);
         let (a, b) = (&model.bodies[i.a], &model.bodies[i.b]);
-        // contact point on the line of centres, at A's radius
-        let s = a.size / (a.size + b.size);
-        let x = a.x[0] + s * (b.x[0] - a.x[0]);
+        // the contact point of Eq. 3 (the middle of the gap on the line of centres)
+        let pair = DiscPair::new(a.x, a.size, b.x, b.size);
+        let x = a.x[0] + pair.d_a * pair.n[0];
         if w > 0.0 && (x - x_load).abs() <= depth && best.is_none_or(|(wb, _)| w > wb) {
             best = Some((w, x));
         }
