@@ -52,7 +52,8 @@ enum Command {
         scenario: PathBuf,
         #[arg(long)]
         out: Option<PathBuf>,
-        #[arg(long)]
+        /// Packing seed instead of the scenario's `seed` (a whole number ≥ 0).
+        #[arg(long, value_parser = seed_arg, allow_negative_numbers = true)]
         seed: Option<u64>,
     },
     /// Follow the load path of a scenario and write curve.csv, summary.json and pictures.
@@ -62,15 +63,17 @@ enum Command {
         out: Option<PathBuf>,
         #[arg(long, value_enum)]
         solver: Option<SolverArg>,
-        #[arg(long)]
+        /// Packing seed instead of the scenario's `seed` (a whole number ≥ 0).
+        #[arg(long, value_parser = seed_arg, allow_negative_numbers = true)]
         seed: Option<u64>,
-        #[arg(long, default_value_t = 1)]
+        /// Threads for factorizations and law updates (at least 1).
+        #[arg(long, default_value_t = 1, value_parser = threads_arg, allow_negative_numbers = true)]
         threads: usize,
         #[arg(long)]
         quiet: bool,
         /// Stop at this load-point deflection (mm) instead of the scenario's
         /// `solver.max_deflection_mm`.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         max_deflection_mm: Option<f64>,
     },
     /// Run both solvers on the same assembly: wall time, steps, factorizations, peak, initial
@@ -81,10 +84,10 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Follow both paths only to this load-point deflection (mm).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         max_deflection_mm: Option<f64>,
-        /// Threads for factorizations and law updates, both solvers.
-        #[arg(long, default_value_t = 1)]
+        /// Threads for factorizations and law updates, both solvers (at least 1).
+        #[arg(long, default_value_t = 1, value_parser = threads_arg, allow_negative_numbers = true)]
         threads: usize,
     },
     /// Run the validation cases (each with two seeds) and write validation/report.md.
@@ -133,6 +136,39 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// `--seed`: a whole number of at least 0 (what the scenario's `seed` allows).
+fn seed_arg(v: &str) -> Result<u64, String> {
+    v.parse::<u64>()
+        .map_err(|e| format!("must be a whole number ≥ 0, at most {} ({e})", u64::MAX))
+}
+
+/// `--threads`: a whole number of at least 1.
+fn threads_arg(v: &str) -> Result<usize, String> {
+    match v.parse::<usize>() {
+        Ok(n) if n >= 1 => Ok(n),
+        Ok(_) => Err("must be at least 1".to_string()),
+        Err(e) => Err(format!("must be a whole number ≥ 1 ({e})")),
+    }
+}
+
+/// Create the output folder named by `--out` (or its default) before any work, so that a folder
+/// that cannot be written is reported as such.
+fn out_folder(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| {
+        format!(
+            "--out {}: cannot create the output folder (a folder that can be written is needed)",
+            dir.display()
+        )
+    })?;
+    if !dir.is_dir() {
+        anyhow::bail!(
+            "--out {}: not a folder (an output folder is needed)",
+            dir.display()
+        );
+    }
+    Ok(())
 }
 
 fn load(path: &Path, seed: Option<u64>) -> Result<Scenario> {
@@ -184,7 +220,9 @@ fn dispatch(cli: Cli) -> Result<()> {
         } => {
             let s = load(&scenario, seed)?;
             let dir = default_out(&s, out);
-            let (spec, p, _) = job::prepare(&s)?;
+            out_folder(&dir)?;
+            let (spec, p, _) =
+                job::prepare(&s).with_context(|| format!("building {}", scenario.display()))?;
             let summary = job::write_packing_files(&dir, &spec, &p)?;
             say!("{summary}");
             say!(
@@ -205,6 +243,7 @@ fn dispatch(cli: Cli) -> Result<()> {
             let mut s = load(&scenario, seed)?;
             stop_at(&mut s, max_deflection_mm)?;
             let dir = default_out(&s, out);
+            out_folder(&dir)?;
             let solver = match solver {
                 Some(SolverArg::Implicit) => SolverKind::Implicit,
                 Some(SolverArg::Explicit) => SolverKind::Explicit,
@@ -288,6 +327,7 @@ fn bench(
     let mut s = load(&scenario, None)?;
     stop_at(&mut s, max_deflection_mm)?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bench", s.name)));
+    out_folder(&dir)?;
     let r = rcdem::bench::run(&s, &dir, threads)
         .with_context(|| format!("bench of {}", scenario.display()))?;
     say!(

@@ -289,3 +289,66 @@ fn sigterm_keeps_the_results_and_exits_130() {
     assert!(out.join("cracks.svg").exists() && out.join("curve.svg").exists());
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// Bad command-line values and an output folder that cannot be made: non-zero, the flag named,
+/// nothing run (each fails before the packing is generated).
+#[test]
+fn bad_flags_and_an_unwritable_out_are_named() {
+    let dir = temp_dir("flags");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("a_file");
+    std::fs::write(&file, "not a folder").unwrap();
+    let beam = "tests/data/notched_beam_small.toml";
+    let cases: Vec<(Vec<std::ffi::OsString>, &str)> = vec![
+        (
+            vec![
+                "run".into(),
+                beam.into(),
+                "--out".into(),
+                file.clone().into(),
+            ],
+            "--out",
+        ),
+        (
+            vec![
+                "generate".into(),
+                beam.into(),
+                "--out".into(),
+                file.join("x").into(),
+            ],
+            "--out",
+        ),
+        (
+            vec!["run".into(), beam.into(), "--threads".into(), "0".into()],
+            "must be at least 1",
+        ),
+        (
+            vec!["run".into(), beam.into(), "--seed".into(), "-1".into()],
+            "must be a whole number ≥ 0",
+        ),
+        (
+            vec![
+                "run".into(),
+                beam.into(),
+                "--max-deflection-mm".into(),
+                "-1".into(),
+            ],
+            "--max-deflection-mm = -1",
+        ),
+    ];
+    for (args, expected) in cases {
+        let o = rcdem().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?} was accepted");
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    let o = rcdem()
+        .args(["run", beam, "--out"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("cannot create the output folder"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -98,3 +98,23 @@ fn a_free_rotation_is_not_a_silent_garbage_solution() {
         Ok(u) => panic!("singular system solved: {u:?}"),
     }
 }
+
+/// The CMOD gauge's two points must be carried by two different particles: a gauge narrower
+/// than a particle (the scenario check asks for one filler diameter; here the check is
+/// bypassed) would make the CMOD zero for the whole run, and CMOD control would do nothing.
+#[test]
+fn a_gauge_on_one_particle_is_refused_by_the_model() {
+    let path = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/notched_beam_small.toml"
+    ));
+    let mut s = rcdem::scenario::Scenario::load(path).expect("the small notched beam is valid");
+    rcdem::job::prepare(&s).expect("the file's own gauge is fine");
+    s.solver.cmod_gauge_mm = 1e-9;
+    let msg = match rcdem::job::prepare(&s) {
+        Ok(_) => panic!("a gauge on one particle is an error"),
+        Err(e) => e.to_string(),
+    };
+    assert!(msg.contains("solver.cmod_gauge_mm = 0.000000001"), "{msg}");
+    assert!(msg.contains("same particle"), "{msg}");
+}

@@ -85,7 +85,7 @@ fn insertion_attempts_exhausted_well_short() {
         max_diameter_mm: 6.0,
         area_fraction: 0.7,
     }];
-    fails_with(&s, &["aggregate class 0", "area_fraction = 0.7"]);
+    fails_with(&s, &["packing.aggregate[0]", "area_fraction = 0.7"]);
 }
 
 #[test]

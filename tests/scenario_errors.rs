@@ -668,3 +668,158 @@ fn area_fraction_outside_its_range() {
         assert!(msg.contains("[0.8, 0.92]"), "{msg}");
     }
 }
+
+/// Relations between fields that each look fine alone (the audit of session 16): each names the
+/// field, its value and the other field it is measured against.
+#[test]
+fn cmod_gauge_must_straddle_the_notch_and_span_two_particles() {
+    // the base beam's filler is 4 mm: a gauge of 1 mm would have both points on one particle
+    let msg = assert_invalid(
+        Text::base().add("[solver]", "cmod_gauge_mm = 1.0"),
+        "solver.cmod_gauge_mm",
+        "1.0",
+    );
+    assert!(msg.contains("packing.filler_diameter_mm = 4 mm"), "{msg}");
+    // a 10 mm wide notch (5 mm deep, below the bar): a gauge of 8 mm has both points inside it
+    let notched = Text::base()
+        .set("[specimen]", "notch_depth_mm", "notch_depth_mm = 5.0")
+        .set("[specimen]", "notch_width_mm", "notch_width_mm = 10.0");
+    let msg = assert_invalid(
+        notched.clone().add("[solver]", "cmod_gauge_mm = 8.0"),
+        "solver.cmod_gauge_mm",
+        "8.0",
+    );
+    assert!(msg.contains("specimen.notch_width_mm = 10 mm"), "{msg}");
+    // … and exactly the notch width is still inside the notch's edges
+    assert_invalid(
+        notched.clone().add("[solver]", "cmod_gauge_mm = 10.0"),
+        "solver.cmod_gauge_mm",
+        "10.0",
+    );
+    notched
+        .add("[solver]", "cmod_gauge_mm = 12.0")
+        .result()
+        .expect("a gauge wider than the notch is fine");
+    // the gauge lies between the supports (span 600 mm; half the length is 350)
+    let msg = assert_invalid(
+        Text::base()
+            .set("[loading]", "span_mm", "span_mm = 300.0")
+            .add("[solver]", "cmod_gauge_mm = 320.0"),
+        "solver.cmod_gauge_mm",
+        "320.0",
+    );
+    assert!(msg.contains("loading.span_mm = 300 mm"), "{msg}");
+    // not a bending test: the gauge is not used, only finite and positive
+    Text::base()
+        .set("[loading]", "kind", "kind = \"uniaxial_tension\"")
+        .add("[solver]", "cmod_gauge_mm = 1.0")
+        .result()
+        .expect("uniaxial tests do not use the gauge");
+}
+
+#[test]
+fn moduli_and_strengths_stay_physical() {
+    let msg = assert_invalid(
+        Text::base().set("[concrete]", "e_gpa", "e_gpa = 1e308"),
+        "concrete.e_gpa",
+        "1e308",
+    );
+    assert!(msg.contains("in (0, 1000]"), "{msg}");
+    let msg = assert_invalid(
+        Text::base().set(
+            "[concrete]",
+            "tensile_strength_mpa",
+            "tensile_strength_mpa = 30000.0",
+        ),
+        "concrete.tensile_strength_mpa",
+        "30000.0",
+    );
+    assert!(msg.contains("concrete.e_gpa = 26.8 GPa"), "{msg}");
+    assert_invalid(
+        Text::base().set("[concrete]", "cohesion_mpa", "cohesion_mpa = 27000.0"),
+        "concrete.cohesion_mpa",
+        "27000.0",
+    );
+    assert_invalid(
+        Text::base().set("[[reinforcement]]", "e_gpa", "e_gpa = 5000.0"),
+        "reinforcement[0].e_gpa",
+        "5000.0",
+    );
+    assert_invalid(
+        Text::base().set("[[reinforcement]]", "yield_mpa", "yield_mpa = 250000.0"),
+        "reinforcement[0].yield_mpa",
+        "250000.0",
+    );
+}
+
+#[test]
+fn bars_are_real_bars_in_the_concrete() {
+    let msg = assert_invalid(
+        Text::base().set("[[reinforcement]]", "diameter_mm", "diameter_mm = 1e-300"),
+        "reinforcement[0].diameter_mm",
+        "1e-300",
+    );
+    assert!(msg.contains("in [0.1, 100)"), "{msg}");
+    assert_invalid(
+        Text::base().set(
+            "[[reinforcement]]",
+            "segment_length_mm",
+            "segment_length_mm = 1e-9",
+        ),
+        "reinforcement[0].segment_length_mm",
+        "1e-9",
+    );
+    // a bar through the notch (bar at y = 10 mm, radius 4 mm; notch 20 mm deep at mid-length)
+    let msg = assert_invalid(
+        Text::base()
+            .set("[specimen]", "notch_depth_mm", "notch_depth_mm = 20.0")
+            .set("[specimen]", "notch_width_mm", "notch_width_mm = 10.0")
+            .add("[solver]", "cmod_gauge_mm = 20.0"),
+        "reinforcement[0].y_mm",
+        "10.0",
+    );
+    assert!(msg.contains("notch"), "{msg}");
+    // the same bar above the notch is fine
+    Text::base()
+        .set("[specimen]", "notch_depth_mm", "notch_depth_mm = 20.0")
+        .set("[[reinforcement]]", "y_mm", "y_mm = 25.0")
+        .result()
+        .expect("a bar above the notch tip is fine");
+    // the same layer written twice
+    let bar = BASE
+        .split("[[reinforcement]]")
+        .nth(1)
+        .and_then(|t| t.split("[loading]").next())
+        .expect("test bug: the base has one bar");
+    let twice = Text(BASE.replacen("[loading]", &format!("[[reinforcement]]{bar}[loading]"), 1));
+    let msg = assert_invalid(twice.clone(), "reinforcement[1].y_mm", "10.0");
+    assert!(msg.contains("reinforcement[0]"), "{msg}");
+    // a second layer higher up is fine
+    Text(twice.0.replacen("y_mm = 10.0", "y_mm = 30.0", 1))
+        .result()
+        .expect("two layers 20 mm apart are fine");
+}
+
+#[test]
+fn aggregates_are_the_coarse_fraction() {
+    let msg = assert_invalid(
+        Text::base().set_nth(
+            "[[packing.aggregate]]",
+            1,
+            "min_diameter_mm",
+            "min_diameter_mm = 1e-300",
+        ),
+        "packing.aggregate[1].min_diameter_mm",
+        "1e-300",
+    );
+    assert!(msg.contains("packing.filler_diameter_mm = 4 mm"), "{msg}");
+    Text::base()
+        .set_nth(
+            "[[packing.aggregate]]",
+            1,
+            "min_diameter_mm",
+            "min_diameter_mm = 2.0",
+        )
+        .result()
+        .expect("half the filler diameter is allowed");
+}

@@ -66,14 +66,15 @@ fn content_rule_converts_kg_per_m3_to_area_fraction() {
 #[test]
 fn notch_only_when_deep() {
     assert_eq!(ae8_with("seed = 1", "seed = 1").packing_spec().notch, None);
+    // (5 mm deep: below the bar, whose underside is at 10 − 4 = 6 mm)
     let s = ae8_with(
         "notch_depth_mm = 0.0",
-        "notch_depth_mm = 10.0\nnotch_width_mm = 3.0",
+        "notch_depth_mm = 5.0\nnotch_width_mm = 3.0",
     );
     assert_eq!(
         s.packing_spec().notch,
         Some(Notch {
-            depth_mm: 10.0,
+            depth_mm: 5.0,
             width_mm: 3.0
         })
     );

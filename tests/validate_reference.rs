@@ -101,3 +101,15 @@ fn a_reference_file_with_an_empty_source_is_rejected_with_its_row() {
     assert!(msg.contains("row 1"), "{msg}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Run away from the repository root, the validation says where it must run from.
+#[test]
+fn a_missing_reference_folder_says_to_run_from_the_repository_root() {
+    let missing = std::env::temp_dir().join("rcdem-no-such-reference-folder");
+    let err = match rcdem::validate::reference::References::load(&missing) {
+        Ok(_) => panic!("a missing folder of references is an error"),
+        Err(e) => e.to_string(),
+    };
+    assert!(err.contains("rcdem-no-such-reference-folder"), "{err}");
+    assert!(err.contains("repository root"), "{err}");
+}

@@ -16,11 +16,15 @@ fn report_only_runs_nothing_and_names_the_missing_runs() {
         ..ValidateOptions::default()
     })
     .unwrap();
-    // nothing ran: no run folder with results
-    assert!(!dir.join("runs/table1_tension/seed1/summary.json").exists());
+    // nothing ran, nothing was written into the folder of the runs (not even the folder)
+    assert!(!dir.join("runs").exists());
     assert!(start.elapsed().as_secs_f64() < 30.0);
     let text = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(text.contains("not run"), "{text}");
+    // a run that is not there was not read back
+    assert!(r.runs.iter().all(|x| !x.reused));
+    assert!(!text.contains("read back from the run folders"), "{text}");
+    assert!(!text.contains("-0.0 min"), "{text}");
     assert!(text.contains("rcdem run scenarios/calibration/table1_tension.toml --seed 1"));
     assert!(!r.runs.is_empty());
     let _ = std::fs::remove_dir_all(&dir);

@@ -260,7 +260,7 @@ impl Model {
                 &bodies[..seg0],
                 s.specimen.length_mm,
                 s.solver.cmod_gauge_mm,
-            )),
+            )?),
             _ => None,
         };
         Model::from_parts(
@@ -293,8 +293,13 @@ pub fn steel_inertia(r: &crate::scenario::Reinforcement) -> f64 {
 
 /// CMOD: horizontal displacement difference of the bottom-face points at `L/2 ± gauge/2`, each
 /// carried by the particle nearest to it (rigid-body point displacement `ux − θ (y_p − y_c)`).
-fn cmod_terms(particles: &[Body], length: f64, gauge: f64) -> Vec<(usize, usize, f64)> {
+fn cmod_terms(
+    particles: &[Body],
+    length: f64,
+    gauge: f64,
+) -> Result<Vec<(usize, usize, f64)>, ModelError> {
     let mut terms = Vec::new();
+    let mut carriers = Vec::with_capacity(2);
     for (sign, x) in [
         (-1.0, 0.5 * (length - gauge)),
         (1.0, 0.5 * (length + gauge)),
@@ -312,7 +317,17 @@ fn cmod_terms(particles: &[Body], length: f64, gauge: f64) -> Vec<(usize, usize,
             let yc = particles[k].x[1];
             terms.push((k, 0, sign));
             terms.push((k, 2, -sign * (0.0 - yc)));
+            carriers.push((k, x));
         }
     }
-    terms
+    if let [(a, xa), (b, xb)] = carriers[..] {
+        if a == b {
+            return Err(ModelError::Invalid(format!(
+                "solver.cmod_gauge_mm = {gauge}: both gauge points (x = {xa:.3} and {xb:.3} mm on \
+                 the bottom face) are carried by the same particle {a}, so the CMOD would be zero; \
+                 widen the gauge"
+            )));
+        }
+    }
+    Ok(terms)
 }

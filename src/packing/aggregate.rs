@@ -77,7 +77,7 @@ pub(crate) fn insert_aggregates(
         }
         if placed < tuning.min_class_fill * target {
             return Err(PackingError::Impossible(format!(
-                "aggregate class {class} ({:.3}–{:.3} mm, area_fraction = {}): only {:.4} of the \
+                "packing.aggregate[{class}] ({:.3}–{:.3} mm, area_fraction = {}): only {:.4} of the \
                  specimen area could be filled after {} consecutive failed insertion attempts; \
                  lower area_fraction or the diameters of this or the larger classes",
                 c.min_diameter_mm,

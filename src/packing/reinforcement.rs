@@ -84,7 +84,7 @@ pub(crate) fn interfaces(
         }
         if out.len() == before {
             return Err(PackingError::Impossible(format!(
-                "bar {bar} (from ({}, {}) to ({}, {}) mm) passes through no particle",
+                "reinforcement[{bar}] (from ({}, {}) to ({}, {}) mm) passes through no particle",
                 b.x_start_mm, b.y_start_mm, b.x_end_mm, b.y_end_mm
             )));
         }

@@ -14,7 +14,7 @@
 use super::derived::DEFAULT_AGGREGATE_DENSITY_KG_PER_M3;
 use super::{
     AggregateClass, Concrete, Control, Loading, LoadingKind, PackingParams, Reinforcement,
-    Scenario, SolverParams, Specimen,
+    Scenario, Specimen,
 };
 use crate::error::ScenarioError;
 use std::fmt;
@@ -25,6 +25,24 @@ use std::path::Path;
 /// assemblies reach ≈ 0.85 with the fillers included, SPEC §4].
 pub const MAX_AGGREGATE_AREA_FRACTION: f64 = 0.9;
 
+/// Smallest aggregate diameter as a multiple of the filler diameter [decided]: the aggregates
+/// are the coarse fraction of the grading (paper §2.2), inserted before the fillers; a class
+/// much finer than the filler (down to a vanishing disc, whose contacts have no stiffness) is
+/// not what the model describes.
+pub const MIN_AGGREGATE_TO_FILLER: f64 = 0.5;
+
+/// Stiffest modulus accepted for the concrete's contacts and the steel (GPa) [decided]: above
+/// every construction material by far (steel 200, cemented carbide ≈ 600); larger values are
+/// typing errors that overflow the stiffness matrices.
+pub const MAX_MODULUS_GPA: f64 = 1000.0;
+
+/// Thinnest bar accepted (mm) [decided]: thinner than any reinforcing wire, and its axial
+/// stiffness vanishes against the concrete's (a singular system).
+pub const MIN_BAR_DIAMETER_MM: f64 = 0.1;
+
+/// Most segments per bar (the packing's limit, checked here on the scenario's field).
+pub const MAX_SEGMENTS_PER_BAR: f64 = 1e6;
+
 /// Check every field: finite numbers, physical ranges, geometry that fits.
 pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     let c = Checker { path };
@@ -34,9 +52,12 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     concrete(&c, &s.concrete)?;
     for (i, bar) in s.reinforcement.iter().enumerate() {
         reinforcement(&c, i, bar, &s.specimen)?;
+        for (j, earlier) in s.reinforcement[..i].iter().enumerate() {
+            bars_apart(&c, (i, bar), (j, earlier))?;
+        }
     }
     loading(&c, &s.loading, &s.specimen)?;
-    solver(&c, &s.solver, &s.specimen, s.loading.kind)?;
+    solver(&c, s)?;
     Ok(())
 }
 
@@ -284,7 +305,7 @@ fn packing(c: &Checker, p: &PackingParams, s: &Specimen) -> Check {
     let mut total = 0.0;
     let mut parts = Vec::with_capacity(p.aggregate.len());
     for (i, class) in p.aggregate.iter().enumerate() {
-        let f = aggregate(c, i, class, smaller_side)?;
+        let f = aggregate(c, i, class, smaller_side, p.filler_diameter_mm)?;
         total += f;
         parts.push(short(f));
     }
@@ -307,13 +328,21 @@ fn aggregate(
     i: usize,
     a: &AggregateClass,
     smaller_side: f64,
+    filler_diameter_mm: f64,
 ) -> Result<f64, ScenarioError> {
     let field = |name: &str| format!("packing.aggregate[{i}].{name}");
     c.number(
         &field("min_diameter_mm"),
         a.min_diameter_mm,
-        Range::positive(),
-        "",
+        Range::new(
+            Included(MIN_AGGREGATE_TO_FILLER * filler_diameter_mm),
+            Unbounded,
+        ),
+        &format!(
+            "at least {MIN_AGGREGATE_TO_FILLER} × packing.filler_diameter_mm = {} mm: the \
+             aggregates are the coarse fraction, the filler discs the fine end of the grading",
+            short(filler_diameter_mm)
+        ),
     )?;
     c.number(
         &field("max_diameter_mm"),
@@ -387,7 +416,18 @@ fn aggregate(
 
 /// Contact micro-properties (paper Tables 1a, 3a; SPEC §3.1).
 fn concrete(c: &Checker, m: &Concrete) -> Check {
-    c.number("concrete.e_gpa", m.e_gpa, Range::positive(), "")?;
+    c.number(
+        "concrete.e_gpa",
+        m.e_gpa,
+        Range::new(Excluded(0.0), Included(MAX_MODULUS_GPA)),
+        "",
+    )?;
+    // a strength above the modulus would be a strain above one
+    let below_modulus = Range::open(0.0, 1000.0 * m.e_gpa);
+    let why = format!(
+        "below the contact modulus concrete.e_gpa = {} GPa",
+        short(m.e_gpa)
+    );
     c.number(
         "concrete.poisson",
         m.poisson,
@@ -397,15 +437,10 @@ fn concrete(c: &Checker, m: &Concrete) -> Check {
     c.number(
         "concrete.tensile_strength_mpa",
         m.tensile_strength_mpa,
-        Range::positive(),
-        "",
+        below_modulus,
+        &why,
     )?;
-    c.number(
-        "concrete.cohesion_mpa",
-        m.cohesion_mpa,
-        Range::positive(),
-        "",
-    )?;
+    c.number("concrete.cohesion_mpa", m.cohesion_mpa, below_modulus, &why)?;
     c.number("concrete.friction", m.friction, Range::non_negative(), "")?;
     c.number(
         "concrete.gf_tension_n_per_m",
@@ -428,8 +463,8 @@ fn reinforcement(c: &Checker, i: usize, r: &Reinforcement, s: &Specimen) -> Chec
     c.number(
         &field("diameter_mm"),
         r.diameter_mm,
-        Range::open(0.0, s.depth_mm),
-        "less than the specimen depth",
+        Range::new(Included(MIN_BAR_DIAMETER_MM), Excluded(s.depth_mm)),
+        "from the thinnest wire to less than the specimen depth",
     )?;
     let radius = r.diameter_mm / 2.0;
     c.number(
@@ -454,13 +489,50 @@ fn reinforcement(c: &Checker, i: usize, r: &Reinforcement, s: &Specimen) -> Chec
         Range::new(Excluded(r.x_start_mm), Included(s.length_mm)),
         "after x_start_mm and inside the specimen length",
     )?;
-    c.number(&field("e_gpa"), r.e_gpa, Range::positive(), "")?;
-    c.number(&field("yield_mpa"), r.yield_mpa, Range::positive(), "")?;
+    if s.notch_depth_mm > 0.0 {
+        let notch = (
+            0.5 * (s.length_mm - s.notch_width_mm),
+            0.5 * (s.length_mm + s.notch_width_mm),
+        );
+        if r.x_start_mm < notch.1 && r.x_end_mm > notch.0 && r.y_mm - radius < s.notch_depth_mm {
+            return Err(c.invalid(
+                &field("y_mm"),
+                toml_number(r.y_mm),
+                format!(
+                    "the bar (diameter {} mm, x {}–{} mm) would cross the notch (x {}–{} mm, \
+                     depth {} mm): y_mm − diameter/2 must be ≥ specimen.notch_depth_mm, or the bar \
+                     must end before the notch",
+                    short(r.diameter_mm),
+                    short(r.x_start_mm),
+                    short(r.x_end_mm),
+                    short(notch.0),
+                    short(notch.1),
+                    short(s.notch_depth_mm)
+                ),
+            ));
+        }
+    }
+    c.number(
+        &field("e_gpa"),
+        r.e_gpa,
+        Range::new(Excluded(0.0), Included(MAX_MODULUS_GPA)),
+        "",
+    )?;
+    c.number(
+        &field("yield_mpa"),
+        r.yield_mpa,
+        Range::open(0.0, 1000.0 * r.e_gpa),
+        &format!(
+            "below the steel modulus e_gpa = {} GPa (a yield strain below one)",
+            short(r.e_gpa)
+        ),
+    )?;
+    let length = r.x_end_mm - r.x_start_mm;
     c.number(
         &field("segment_length_mm"),
         r.segment_length_mm,
-        Range::new(Excluded(0.0), Included(r.x_end_mm - r.x_start_mm)),
-        "at most the bar length x_end_mm − x_start_mm",
+        Range::new(Included(length / MAX_SEGMENTS_PER_BAR), Included(length)),
+        "at most the bar length x_end_mm − x_start_mm, and at most a million segments",
     )?;
     c.number(
         &field("bond_stiffness_factor"),
@@ -469,6 +541,34 @@ fn reinforcement(c: &Checker, i: usize, r: &Reinforcement, s: &Specimen) -> Chec
         "",
     )?;
     c.number(&field("fck_mpa"), r.fck_mpa, Range::positive(), "")
+}
+
+/// Two bars may not occupy the same place: where their lengths overlap, their axes must be at
+/// least the sum of their radii apart (a bar is one equivalent bar of the layer, SPEC §2; two
+/// layers written on top of each other would be the same steel twice).
+fn bars_apart(
+    c: &Checker,
+    (i, a): (usize, &Reinforcement),
+    (j, b): (usize, &Reinforcement),
+) -> Check {
+    let overlap = a.x_start_mm < b.x_end_mm && b.x_start_mm < a.x_end_mm;
+    let clear = 0.5 * (a.diameter_mm + b.diameter_mm);
+    if overlap && (a.y_mm - b.y_mm).abs() < clear {
+        return Err(c.invalid(
+            &format!("reinforcement[{i}].y_mm"),
+            toml_number(a.y_mm),
+            format!(
+                "the bar overlaps reinforcement[{j}] (y_mm = {}, x {}–{} mm): where two bars run \
+                 side by side their axes must be at least the sum of their radii ({} mm) apart; \
+                 a layer of several bars is one entry with `bars = n`",
+                toml_number(b.y_mm),
+                short(b.x_start_mm),
+                short(b.x_end_mm),
+                short(clear)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Loading arrangement: supports and load plates must fit and not overlap (SPEC §3.4, §9).
@@ -528,7 +628,8 @@ fn loading(c: &Checker, l: &Loading, s: &Specimen) -> Check {
 }
 
 /// Solver parameters (SPEC §5, §6).
-fn solver(c: &Checker, p: &SolverParams, s: &Specimen, kind: LoadingKind) -> Check {
+fn solver(c: &Checker, scenario: &Scenario) -> Check {
+    let (p, s, kind) = (&scenario.solver, &scenario.specimen, scenario.loading.kind);
     if p.control == Control::Cmod && !kind.is_bending() {
         return Err(c.invalid(
             "solver.control",
@@ -546,6 +647,9 @@ fn solver(c: &Checker, p: &SolverParams, s: &Specimen, kind: LoadingKind) -> Che
         Range::open(0.0, s.length_mm / 2.0),
         "less than half the specimen length",
     )?;
+    if kind.is_bending() {
+        cmod_gauge(c, scenario)?;
+    }
     c.number(
         "solver.max_deflection_mm",
         p.max_deflection_mm,
@@ -593,6 +697,41 @@ fn solver(c: &Checker, p: &SolverParams, s: &Specimen, kind: LoadingKind) -> Che
         "",
     )?;
     c.count("solver.max_cycles", p.max_cycles as u64, 1)
+}
+
+/// The CMOD gauge of a bending test: its two points on the bottom face, `L/2 ± gauge/2`, must
+/// straddle the notch, sit on different particles (at least one filler diameter apart) and lie
+/// between the supports.
+fn cmod_gauge(c: &Checker, scenario: &Scenario) -> Check {
+    let (g, s) = (scenario.solver.cmod_gauge_mm, &scenario.specimen);
+    let filler = scenario.packing.filler_diameter_mm;
+    let notched = s.notch_depth_mm > 0.0 && s.notch_width_mm >= filler;
+    let (lo, why) = if notched {
+        (
+            Excluded(s.notch_width_mm),
+            format!(
+                "wider than the notch (specimen.notch_width_mm = {} mm): its two points straddle it",
+                short(s.notch_width_mm)
+            ),
+        )
+    } else {
+        (
+            Included(filler),
+            format!(
+                "at least packing.filler_diameter_mm = {} mm, so that its two points sit on \
+                 different particles",
+                short(filler)
+            ),
+        )
+    };
+    let hi = scenario.loading.span_mm.unwrap_or(s.length_mm);
+    let range = Range::new(lo, Excluded(hi));
+    c.number(
+        "solver.cmod_gauge_mm",
+        g,
+        range,
+        &format!("{why}; and less than loading.span_mm = {} mm", short(hi)),
+    )
 }
 
 #[cfg(test)]

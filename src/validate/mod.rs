@@ -39,7 +39,8 @@ use std::time::Instant;
 pub enum ValidateError {
     #[error("{path}: bad reference file: {message}")]
     Reference { path: PathBuf, message: String },
-    #[error("{path}: {source}")]
+    /// The cause is the error's source (printed by the CLI's error chain).
+    #[error("{path}")]
     Io {
         path: PathBuf,
         source: std::io::Error,
@@ -319,7 +320,10 @@ pub fn run_cases(
     // the tree the runs are made with (before a long validation, not after it)
     let revision = revision(&opts.root);
     let refs = References::load(&opts.root.join(&opts.reference_dir))?;
-    std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
+    // (--report-only writes nothing into the folder of the runs, not even the folder)
+    if !opts.report_only {
+        std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
+    }
     let progress = opts.progress.as_deref();
     let total = cases.len() * seeds.len();
     let mut all = Vec::with_capacity(total);

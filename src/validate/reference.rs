@@ -59,6 +59,14 @@ pub struct References {
 impl References {
     /// Read the four files from `dir`.
     pub fn load(dir: &Path) -> Result<References, ValidateError> {
+        if !dir.is_dir() {
+            return Err(ValidateError::Reference {
+                path: dir.to_path_buf(),
+                message: "no such folder of reference CSVs: run `rcdem validate` from the \
+                          repository root (the folder holding scenarios/ and validation/)"
+                    .to_string(),
+            });
+        }
         Ok(References {
             table1b: read_csv(&dir.join(TABLE1B))?,
             table2: read_csv(&dir.join(TABLE2))?,

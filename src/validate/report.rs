@@ -211,7 +211,11 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
         r.wall_s / 60.0
     ));
     let reused = r.runs.iter().filter(|x| x.reused).count();
-    let compute: f64 = r.runs.iter().filter_map(|x| x.wall_s).sum();
+    let compute = r
+        .runs
+        .iter()
+        .filter_map(|x| x.wall_s)
+        .fold(0.0, |a, b| a + b);
     s.push_str(&format!(
         "Compute time of the runs (sum of their `summary.json` `wall_s`): {:.1} min",
         compute / 60.0

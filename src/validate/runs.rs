@@ -156,8 +156,9 @@ pub fn read_seed(case: &Case, seed: u64, root: &Path, out_dir: &Path) -> SeedRun
         }
         Err(e) => run.error = Some(e.to_string()),
     }
-    run.reused = true;
     read_back(&mut run);
+    // read back from an earlier validation only when there was something to read
+    run.reused = run.summary.is_some() || !run.records.is_empty();
     run
 }
 
