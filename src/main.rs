@@ -153,21 +153,21 @@ fn threads_arg(v: &str) -> Result<usize, String> {
     }
 }
 
-/// Create the output folder named by `--out` (or its default) before any work, so that a folder
-/// that cannot be written is reported as such.
-fn out_folder(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| {
-        format!(
-            "--out {}: cannot create the output folder (a folder that can be written is needed)",
-            dir.display()
-        )
-    })?;
-    if !dir.is_dir() {
-        anyhow::bail!(
-            "--out {}: not a folder (an output folder is needed)",
-            dir.display()
-        );
-    }
+/// Create the output folder (`--out`, or its default `out/<name>`) and make sure a file can be
+/// written in it, before any work: a folder that cannot be written is reported as such.
+fn out_folder(dir: &Path, given: bool) -> Result<()> {
+    let what = if given {
+        format!("--out {}", dir.display())
+    } else {
+        format!("output folder {} (the default of --out)", dir.display())
+    };
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("{what}: cannot create the output folder"))?;
+    let probe = dir.join(".rcdem-write-probe");
+    std::fs::write(&probe, b"")
+        .with_context(|| format!("{what}: cannot write into the output folder"))?;
+    // (the probe is ours; a failure to remove it is not worth stopping for)
+    let _ = std::fs::remove_file(&probe);
     Ok(())
 }
 
@@ -219,8 +219,9 @@ fn dispatch(cli: Cli) -> Result<()> {
             seed,
         } => {
             let s = load(&scenario, seed)?;
+            let given = out.is_some();
             let dir = default_out(&s, out);
-            out_folder(&dir)?;
+            out_folder(&dir, given)?;
             let (spec, p, _) =
                 job::prepare(&s).with_context(|| format!("building {}", scenario.display()))?;
             let summary = job::write_packing_files(&dir, &spec, &p)?;
@@ -242,8 +243,9 @@ fn dispatch(cli: Cli) -> Result<()> {
         } => {
             let mut s = load(&scenario, seed)?;
             stop_at(&mut s, max_deflection_mm)?;
+            let given = out.is_some();
             let dir = default_out(&s, out);
-            out_folder(&dir)?;
+            out_folder(&dir, given)?;
             let solver = match solver {
                 Some(SolverArg::Implicit) => SolverKind::Implicit,
                 Some(SolverArg::Explicit) => SolverKind::Explicit,
@@ -326,8 +328,9 @@ fn bench(
     }
     let mut s = load(&scenario, None)?;
     stop_at(&mut s, max_deflection_mm)?;
+    let given = out.is_some();
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bench", s.name)));
-    out_folder(&dir)?;
+    out_folder(&dir, given)?;
     let r = rcdem::bench::run(&s, &dir, threads)
         .with_context(|| format!("bench of {}", scenario.display()))?;
     say!(

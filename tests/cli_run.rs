@@ -291,7 +291,7 @@ fn sigterm_keeps_the_results_and_exits_130() {
 }
 
 /// Bad command-line values and an output folder that cannot be made: non-zero, the flag named,
-/// nothing run (each fails before the packing is generated).
+/// never a panic.
 #[test]
 fn bad_flags_and_an_unwritable_out_are_named() {
     let dir = temp_dir("flags");
@@ -307,7 +307,7 @@ fn bad_flags_and_an_unwritable_out_are_named() {
                 "--out".into(),
                 file.clone().into(),
             ],
-            "--out",
+            "cannot create the output folder",
         ),
         (
             vec![
@@ -343,12 +343,5 @@ fn bad_flags_and_an_unwritable_out_are_named() {
         assert!(err.contains(expected), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
-    let o = rcdem()
-        .args(["run", beam, "--out"])
-        .arg(&file)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("cannot create the output folder"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -115,6 +115,7 @@ fn a_gauge_on_one_particle_is_refused_by_the_model() {
         Ok(_) => panic!("a gauge on one particle is an error"),
         Err(e) => e.to_string(),
     };
-    assert!(msg.contains("solver.cmod_gauge_mm = 0.000000001"), "{msg}");
+    assert!(msg.contains("solver.cmod_gauge_mm = 1e-9"), "{msg}");
+    assert!(msg.contains("wider than that particle"), "{msg}");
     assert!(msg.contains("same particle"), "{msg}");
 }

@@ -709,7 +709,16 @@ fn cmod_gauge_must_straddle_the_notch_and_span_two_particles() {
         "320.0",
     );
     assert!(msg.contains("loading.span_mm = 300 mm"), "{msg}");
-    // not a bending test: the gauge is not used, only finite and positive
+    // a notch narrower than the filler: the filler diameter is the bound (the points straddle it)
+    let msg = assert_invalid(
+        Text::base()
+            .set("[specimen]", "notch_depth_mm", "notch_depth_mm = 5.0")
+            .add("[solver]", "cmod_gauge_mm = 3.0"),
+        "solver.cmod_gauge_mm",
+        "3.0",
+    );
+    assert!(msg.contains("packing.filler_diameter_mm = 4 mm"), "{msg}");
+    // not a bending test: the gauge is not used, only checked to be inside half the length
     Text::base()
         .set("[loading]", "kind", "kind = \"uniaxial_tension\"")
         .add("[solver]", "cmod_gauge_mm = 1.0")
@@ -785,6 +794,12 @@ fn bars_are_real_bars_in_the_concrete() {
         .set("[[reinforcement]]", "y_mm", "y_mm = 25.0")
         .result()
         .expect("a bar above the notch tip is fine");
+    // a bar that ends before the notch may lie below its tip
+    Text::base()
+        .set("[specimen]", "notch_depth_mm", "notch_depth_mm = 20.0")
+        .set("[[reinforcement]]", "x_end_mm", "x_end_mm = 300.0")
+        .result()
+        .expect("a bar clear of the notch is fine");
     // the same layer written twice
     let bar = BASE
         .split("[[reinforcement]]")
@@ -792,12 +807,24 @@ fn bars_are_real_bars_in_the_concrete() {
         .and_then(|t| t.split("[loading]").next())
         .expect("test bug: the base has one bar");
     let twice = Text(BASE.replacen("[loading]", &format!("[[reinforcement]]{bar}[loading]"), 1));
-    let msg = assert_invalid(twice.clone(), "reinforcement[1].y_mm", "10.0");
-    assert!(msg.contains("reinforcement[0]"), "{msg}");
-    // a second layer higher up is fine
+    let msg = assert_invalid(
+        twice.clone(),
+        "reinforcement[1]",
+        "the same bar as reinforcement[0] (y_mm = 10.0, x 15–685 mm, diameter 8 mm)",
+    );
+    assert!(msg.contains("bars = 4"), "{msg}");
+    // a second layer higher up is fine, and so are other bars at the same height (side by side
+    // across the thickness: mixed diameters in one layer)
     Text(twice.0.replacen("y_mm = 10.0", "y_mm = 30.0", 1))
         .result()
         .expect("two layers 20 mm apart are fine");
+    Text(
+        twice
+            .0
+            .replacen("\ndiameter_mm = 8.0", "\ndiameter_mm = 6.0", 1),
+    )
+    .result()
+    .expect("two diameters in one layer are fine");
 }
 
 #[test]

@@ -293,6 +293,7 @@ pub fn steel_inertia(r: &crate::scenario::Reinforcement) -> f64 {
 
 /// CMOD: horizontal displacement difference of the bottom-face points at `L/2 ± gauge/2`, each
 /// carried by the particle nearest to it (rigid-body point displacement `ux − θ (y_p − y_c)`).
+/// Errors when one particle carries both points (the CMOD would be zero throughout).
 fn cmod_terms(
     particles: &[Body],
     length: f64,
@@ -323,9 +324,11 @@ fn cmod_terms(
     if let [(a, xa), (b, xb)] = carriers[..] {
         if a == b {
             return Err(ModelError::Invalid(format!(
-                "solver.cmod_gauge_mm = {gauge}: both gauge points (x = {xa:.3} and {xb:.3} mm on \
-                 the bottom face) are carried by the same particle {a}, so the CMOD would be zero; \
-                 widen the gauge"
+                "solver.cmod_gauge_mm = {}: both gauge points (x = {xa:.3} and {xb:.3} mm on the \
+                 bottom face) are carried by the same particle {a} (diameter {} mm), so the CMOD \
+                 would be zero; the gauge must be wider than that particle",
+                crate::scenario::toml_number(gauge),
+                crate::scenario::short(2.0 * particles[a].size)
             )));
         }
     }

@@ -65,6 +65,10 @@ pub use tuning::PackingTuning;
 
 use crate::error::PackingError;
 use rand::rngs::ChaCha8Rng;
+
+/// Most segments a bar may be cut into (`len / segment_length_mm`; a guard against a typing
+/// error such as `segment_length_mm = 1e-9`).
+pub const MAX_SEGMENTS_PER_BAR: f64 = 1e6;
 use rand::SeedableRng;
 use serde::Serialize;
 use std::time::Instant;

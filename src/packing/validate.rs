@@ -2,7 +2,7 @@
 //! fails here with a message naming the field and its value, never with a panic later.
 
 use super::tuning::PackingTuning;
-use super::{Face, PackingSpec};
+use super::{Face, PackingSpec, MAX_SEGMENTS_PER_BAR};
 use crate::error::PackingError;
 use std::f64::consts::PI;
 
@@ -156,7 +156,7 @@ fn check_bars(s: &PackingSpec) -> Result<(), PackingError> {
                 "bar {k}: its start and end coincide (length {len} mm)"
             ));
         }
-        if len / b.segment_length_mm > 1e6 {
+        if len / b.segment_length_mm > MAX_SEGMENTS_PER_BAR {
             return fail(format!(
                 "bar {k}: segment_length_mm = {} gives more than a million segments",
                 b.segment_length_mm

@@ -18,6 +18,7 @@ mod validate;
 
 pub use derived::{content_to_area_fraction, mean_disc_area, DEFAULT_AGGREGATE_DENSITY_KG_PER_M3};
 pub use validate::MAX_AGGREGATE_AREA_FRACTION;
+pub(crate) use validate::{short, toml_number};
 
 use crate::error::ScenarioError;
 use serde::{Deserialize, Serialize};
@@ -114,7 +115,7 @@ pub struct Concrete {
 }
 
 /// One (equivalent) reinforcement bar.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Reinforcement {
     /// Bar axis height above the bottom face.

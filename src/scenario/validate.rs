@@ -33,15 +33,17 @@ pub const MIN_AGGREGATE_TO_FILLER: f64 = 0.5;
 
 /// Stiffest modulus accepted for the concrete's contacts and the steel (GPa) [decided]: above
 /// every construction material by far (steel 200, cemented carbide ≈ 600); larger values are
-/// typing errors that overflow the stiffness matrices.
+/// typing errors (and values such as `1e308` overflow the stiffness matrices to infinity).
 pub const MAX_MODULUS_GPA: f64 = 1000.0;
 
-/// Thinnest bar accepted (mm) [decided]: thinner than any reinforcing wire, and its axial
-/// stiffness vanishes against the concrete's (a singular system).
+/// Thinnest bar accepted (mm) [decided]: thinner than any reinforcing wire; below it the bar's
+/// axial and bending stiffness vanish against the concrete's and the system loses its
+/// conditioning (at 1e-300 mm it is singular).
 pub const MIN_BAR_DIAMETER_MM: f64 = 0.1;
 
-/// Most segments per bar (the packing's limit, checked here on the scenario's field).
-pub const MAX_SEGMENTS_PER_BAR: f64 = 1e6;
+/// Most segments per bar (the packing's limit, `crate::packing::MAX_SEGMENTS_PER_BAR`, checked
+/// here on the scenario's field with the same expression).
+pub use crate::packing::MAX_SEGMENTS_PER_BAR;
 
 /// Check every field: finite numbers, physical ranges, geometry that fits.
 pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
@@ -53,7 +55,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     for (i, bar) in s.reinforcement.iter().enumerate() {
         reinforcement(&c, i, bar, &s.specimen)?;
         for (j, earlier) in s.reinforcement[..i].iter().enumerate() {
-            bars_apart(&c, (i, bar), (j, earlier))?;
+            not_twice(&c, (i, bar), (j, earlier))?;
         }
     }
     loading(&c, &s.loading, &s.specimen)?;
@@ -425,8 +427,9 @@ fn concrete(c: &Checker, m: &Concrete) -> Check {
     // a strength above the modulus would be a strain above one
     let below_modulus = Range::open(0.0, 1000.0 * m.e_gpa);
     let why = format!(
-        "below the contact modulus concrete.e_gpa = {} GPa",
-        short(m.e_gpa)
+        "below the contact modulus concrete.e_gpa = {} GPa = {} MPa",
+        short(m.e_gpa),
+        short(1000.0 * m.e_gpa)
     );
     c.number(
         "concrete.poisson",
@@ -490,24 +493,27 @@ fn reinforcement(c: &Checker, i: usize, r: &Reinforcement, s: &Specimen) -> Chec
         "after x_start_mm and inside the specimen length",
     )?;
     if s.notch_depth_mm > 0.0 {
-        let notch = (
+        let (x0, x1) = (
             0.5 * (s.length_mm - s.notch_width_mm),
             0.5 * (s.length_mm + s.notch_width_mm),
         );
-        if r.x_start_mm < notch.1 && r.x_end_mm > notch.0 && r.y_mm - radius < s.notch_depth_mm {
+        if r.x_start_mm < x1 && r.x_end_mm > x0 && r.y_mm - radius < s.notch_depth_mm {
             return Err(c.invalid(
                 &field("y_mm"),
                 toml_number(r.y_mm),
                 format!(
                     "the bar (diameter {} mm, x {}–{} mm) would cross the notch (x {}–{} mm, \
-                     depth {} mm): y_mm − diameter/2 must be ≥ specimen.notch_depth_mm, or the bar \
-                     must end before the notch",
+                     depth {} mm): y_mm must be ≥ notch_depth_mm + diameter/2 = {} mm, or the bar \
+                     must lie clear of x {}–{} mm",
                     short(r.diameter_mm),
                     short(r.x_start_mm),
                     short(r.x_end_mm),
-                    short(notch.0),
-                    short(notch.1),
-                    short(s.notch_depth_mm)
+                    short(x0),
+                    short(x1),
+                    short(s.notch_depth_mm),
+                    short(s.notch_depth_mm + radius),
+                    short(x0),
+                    short(x1)
                 ),
             ));
         }
@@ -523,17 +529,32 @@ fn reinforcement(c: &Checker, i: usize, r: &Reinforcement, s: &Specimen) -> Chec
         r.yield_mpa,
         Range::open(0.0, 1000.0 * r.e_gpa),
         &format!(
-            "below the steel modulus e_gpa = {} GPa (a yield strain below one)",
-            short(r.e_gpa)
+            "below the steel modulus e_gpa = {} GPa = {} MPa (a yield strain below one)",
+            short(r.e_gpa),
+            short(1000.0 * r.e_gpa)
         ),
     )?;
     let length = r.x_end_mm - r.x_start_mm;
     c.number(
         &field("segment_length_mm"),
         r.segment_length_mm,
-        Range::new(Included(length / MAX_SEGMENTS_PER_BAR), Included(length)),
-        "at most the bar length x_end_mm − x_start_mm, and at most a million segments",
+        Range::new(Excluded(0.0), Included(length)),
+        "at most the bar length x_end_mm − x_start_mm",
     )?;
+    // (the packing's own test, `length / segment_length_mm > MAX_SEGMENTS_PER_BAR`)
+    if length / r.segment_length_mm > MAX_SEGMENTS_PER_BAR {
+        return Err(c.invalid(
+            &field("segment_length_mm"),
+            toml_number(r.segment_length_mm),
+            format!(
+                "gives {} segments over the bar's {} mm: at most {} segments (segment_length_mm ≥ {} mm)",
+                short((length / r.segment_length_mm).floor()),
+                short(length),
+                short(MAX_SEGMENTS_PER_BAR),
+                short(length / MAX_SEGMENTS_PER_BAR)
+            ),
+        ));
+    }
     c.number(
         &field("bond_stiffness_factor"),
         r.bond_stiffness_factor,
@@ -543,28 +564,28 @@ fn reinforcement(c: &Checker, i: usize, r: &Reinforcement, s: &Specimen) -> Chec
     c.number(&field("fck_mpa"), r.fck_mpa, Range::positive(), "")
 }
 
-/// Two bars may not occupy the same place: where their lengths overlap, their axes must be at
-/// least the sum of their radii apart (a bar is one equivalent bar of the layer, SPEC §2; two
-/// layers written on top of each other would be the same steel twice).
-fn bars_apart(
+/// The same bar written twice is refused: two entries with every field equal are one layer
+/// typed twice (a layer of n equal bars is one entry with `bars = n`). Bars at the same height
+/// with other diameters or lengths are accepted: in 2D they lie side by side across the
+/// thickness (mixed diameters in one layer, lap splices).
+fn not_twice(
     c: &Checker,
     (i, a): (usize, &Reinforcement),
     (j, b): (usize, &Reinforcement),
 ) -> Check {
-    let overlap = a.x_start_mm < b.x_end_mm && b.x_start_mm < a.x_end_mm;
-    let clear = 0.5 * (a.diameter_mm + b.diameter_mm);
-    if overlap && (a.y_mm - b.y_mm).abs() < clear {
+    if a == b {
         return Err(c.invalid(
-            &format!("reinforcement[{i}].y_mm"),
-            toml_number(a.y_mm),
+            &format!("reinforcement[{i}]"),
             format!(
-                "the bar overlaps reinforcement[{j}] (y_mm = {}, x {}–{} mm): where two bars run \
-                 side by side their axes must be at least the sum of their radii ({} mm) apart; \
-                 a layer of several bars is one entry with `bars = n`",
-                toml_number(b.y_mm),
-                short(b.x_start_mm),
-                short(b.x_end_mm),
-                short(clear)
+                "the same bar as reinforcement[{j}] (y_mm = {}, x {}–{} mm, diameter {} mm)",
+                toml_number(a.y_mm),
+                short(a.x_start_mm),
+                short(a.x_end_mm),
+                short(a.diameter_mm)
+            ),
+            format!(
+                "each bar once: for several equal bars in one layer write bars = {} in one entry",
+                a.bars + b.bars
             ),
         ));
     }
@@ -641,14 +662,15 @@ fn solver(c: &Checker, scenario: &Scenario) -> Check {
             ),
         ));
     }
-    c.number(
-        "solver.cmod_gauge_mm",
-        p.cmod_gauge_mm,
-        Range::open(0.0, s.length_mm / 2.0),
-        "less than half the specimen length",
-    )?;
     if kind.is_bending() {
         cmod_gauge(c, scenario)?;
+    } else {
+        c.number(
+            "solver.cmod_gauge_mm",
+            p.cmod_gauge_mm,
+            Range::open(0.0, s.length_mm / 2.0),
+            "less than half the specimen length (not used by this loading kind)",
+        )?;
     }
     c.number(
         "solver.max_deflection_mm",
@@ -700,8 +722,9 @@ fn solver(c: &Checker, scenario: &Scenario) -> Check {
 }
 
 /// The CMOD gauge of a bending test: its two points on the bottom face, `L/2 ± gauge/2`, must
-/// straddle the notch, sit on different particles (at least one filler diameter apart) and lie
-/// between the supports.
+/// straddle the notch, be at least one filler diameter apart (necessary for them to sit on
+/// different particles, not sufficient: the model refuses a gauge whose two points one particle
+/// carries, `model::build`), and lie between the supports and inside half the length.
 fn cmod_gauge(c: &Checker, scenario: &Scenario) -> Check {
     let (g, s) = (scenario.solver.cmod_gauge_mm, &scenario.specimen);
     let filler = scenario.packing.filler_diameter_mm;
@@ -718,19 +741,27 @@ fn cmod_gauge(c: &Checker, scenario: &Scenario) -> Check {
         (
             Included(filler),
             format!(
-                "at least packing.filler_diameter_mm = {} mm, so that its two points sit on \
+                "at least packing.filler_diameter_mm = {} mm, so that its two points can sit on \
                  different particles",
                 short(filler)
             ),
         )
     };
-    let hi = scenario.loading.span_mm.unwrap_or(s.length_mm);
-    let range = Range::new(lo, Excluded(hi));
+    // (`loading.span_mm` is required and checked for bending tests before the solver)
+    let (hi, within) = match scenario.loading.span_mm {
+        Some(span) if span < s.length_mm / 2.0 => {
+            (span, format!("loading.span_mm = {} mm", short(span)))
+        }
+        _ => (
+            s.length_mm / 2.0,
+            format!("half the specimen length, {} mm", short(s.length_mm / 2.0)),
+        ),
+    };
     c.number(
         "solver.cmod_gauge_mm",
         g,
-        range,
-        &format!("{why}; and less than loading.span_mm = {} mm", short(hi)),
+        Range::new(lo, Excluded(hi)),
+        &format!("{why}; and less than {within}"),
     )
 }
 

@@ -49,6 +49,8 @@ pub enum ValidateError {
     NoSeeds,
     #[error("no cases to run")]
     NoCases,
+    #[error("{path}: no such folder of reference CSVs: run `rcdem validate` from the repository root (the folder holding scenarios/ and validation/)")]
+    NoReferences { path: PathBuf },
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ValidateError + '_ {
@@ -346,9 +348,15 @@ pub fn run_cases(
             let r = if opts.report_only || crate::interrupt::requested() {
                 let mut r = runs::read_seed(case, seed, &opts.root, &opts.out_dir);
                 if r.summary.is_none() && r.records.is_empty() {
-                    r.error = Some(format!(
-                        "not run (the report was written with --report-only; run it with `{command}`)"
-                    ));
+                    r.error = Some(if opts.report_only {
+                        format!(
+                            "not run (the report was written with --report-only; run it with `{command}`)"
+                        )
+                    } else {
+                        format!(
+                            "not run (the validation was interrupted before it; run it with `{command}`)"
+                        )
+                    });
                 }
                 r
             } else if done {

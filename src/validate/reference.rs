@@ -60,11 +60,8 @@ impl References {
     /// Read the four files from `dir`.
     pub fn load(dir: &Path) -> Result<References, ValidateError> {
         if !dir.is_dir() {
-            return Err(ValidateError::Reference {
+            return Err(ValidateError::NoReferences {
                 path: dir.to_path_buf(),
-                message: "no such folder of reference CSVs: run `rcdem validate` from the \
-                          repository root (the folder holding scenarios/ and validation/)"
-                    .to_string(),
             });
         }
         Ok(References {
