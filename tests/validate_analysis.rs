@@ -263,3 +263,40 @@ fn the_bond_comparison_guards_the_compared_deflection_not_the_runs_end() {
     let r = report("bond-at-sooner", &[ae10, ae10_k5], &runs);
     assert_eq!(verdict(&r, quantity), Verdict::Pass);
 }
+
+/// A compression block that stands after its first failure and carries more: σ_c is its
+/// maximum, the first failure is read apart (the running maximum where the load first falls
+/// 5 % below it); a block whose first failure is its collapse has both equal.
+#[test]
+fn a_compression_block_that_re_hardens_shows_its_first_failure_apart() {
+    let cases = rcdem::validate::cases::calibration_cases();
+    let case = cases
+        .iter()
+        .find(|c| c.id == "table1_compression")
+        .unwrap()
+        .clone();
+    // 160 × 150 mm face: 2,400 kN is 100 MPa
+    let standing = [
+        (0.3, 1200.0),
+        (0.55, 2400.0),
+        (0.56, 2160.0),
+        (1.0, 3600.0),
+        (1.05, 100.0),
+    ];
+    let collapsing = [(0.3, 1200.0), (0.55, 2640.0), (0.56, 100.0)];
+    let runs = vec![
+        seed_run(&case, 1, &standing, true),
+        seed_run(&case, 2, &collapsing, true),
+    ];
+    let r = report("first-failure", &[case], &runs);
+    let value = |q: &str| {
+        r.checks
+            .iter()
+            .find(|c| c.quantity.starts_with(q))
+            .and_then(|c| c.measured.value())
+            .unwrap_or_else(|| panic!("no value for {q}"))
+    };
+    // σ_c: mean of 150 and 110 MPa; the first failure: mean of 100 and 110 MPa
+    assert!((value("σ_c = P_max") - 130.0).abs() < 1e-9);
+    assert!((value("σ at the first failure") - 105.0).abs() < 1e-9);
+}

@@ -42,6 +42,10 @@ pub fn fracture_energy_n_per_m(dissipated_j: f64, width_mm: f64, thickness_mm: f
 /// 94 %) is not the peak.
 pub const INCOMPLETE_POST_PEAK: f64 = 0.85;
 
+/// Relative load drop that marks a compression block's first failure: the first time the load
+/// falls this far below its running maximum (one dynamic jump breaks bonds across the block).
+pub const FIRST_FAILURE_DROP: f64 = 0.05;
+
 /// Whether a curve went through its peak: some later record carries less than 99 % of it (a
 /// completed run, whose stop criteria end it after its peak), or less than
 /// [`INCOMPLETE_POST_PEAK`] of it (a run that did not complete).
@@ -80,6 +84,22 @@ fn peak_stress(run: &SeedRun) -> Result<f64, String> {
             run.status()
         ));
     }
+    Ok(stress_mpa(p, b, t))
+}
+
+/// The stress (MPa) at a block's first failure: its running maximum when the load first falls
+/// [`FIRST_FAILURE_DROP`] below it. Equal to the peak stress when the first failure is the
+/// collapse; lower when the block stands after it and carries more (the branch after a
+/// snap-through is that of the jump's relaxation).
+fn first_failure_stress(run: &SeedRun) -> Result<f64, String> {
+    let (b, _, t) = geometry(run).ok_or_else(|| run.status())?;
+    let p = super::metrics::first_peak(&run.records, FIRST_FAILURE_DROP).ok_or_else(|| {
+        format!(
+            "the load never fell {:.0} % below its running maximum; {}",
+            100.0 * FIRST_FAILURE_DROP,
+            run.status()
+        )
+    })?;
     Ok(stress_mpa(p, b, t))
 }
 
@@ -243,6 +263,28 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
         .with_commands(commands.clone());
         why.extend(why_strength(&c, rows, runs));
         out.push(c);
+        if test == BlockTest::Compression {
+            let f: Vec<(u64, Result<f64, String>)> = runs
+                .iter()
+                .map(|r| (r.seed, first_failure_stress(r)))
+                .collect();
+            let (m, d) = aggregate(&f, "MPa", 2);
+            out.push(
+                Check::new(
+                    &section,
+                    "σ at the first failure (the running maximum where the load first falls 5 % below it)",
+                    "MPa",
+                    Target::Info,
+                    &format!(
+                        "{src}: σ_c = {s_ref} MPa; equal to σ_c where the first failure is the \
+                         collapse, below it where the block stands after its first jump and carries more"
+                    ),
+                    m,
+                )
+                .with_detail(d)
+                .with_commands(commands.clone()),
+            );
+        }
     }
     // fracture energy of the tension test
     if test == BlockTest::Tension {
