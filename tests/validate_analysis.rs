@@ -299,4 +299,17 @@ fn a_compression_block_that_re_hardens_shows_its_first_failure_apart() {
     // σ_c: mean of 150 and 110 MPa; the first failure: mean of 100 and 110 MPa
     assert!((value("σ_c = P_max") - 130.0).abs() < 1e-9);
     assert!((value("σ at the first failure") - 105.0).abs() < 1e-9);
+    // the miss's note names the seed that stood after its first failure, and only that one
+    let why = r
+        .whys
+        .iter()
+        .find(|w| w.quantity.starts_with("σ_c"))
+        .expect("σ_c misses (+45 %): a why-note");
+    assert!(
+        why.text
+            .contains("seed 1 first fails at 100.0 MPa (+11.6 % of the paper's) and stands, then carries 150.0 MPa"),
+        "{}",
+        why.text
+    );
+    assert!(!why.text.contains("seed 2 first fails"), "{}", why.text);
 }

@@ -404,18 +404,50 @@ fn why_strength(
                      the run E = {:.2} GPa is {:+.1} % off the paper's (the contact network, see E); the strain at \
                      the peak (plate displacement / height) {:.3e} is {:+.1} % off the paper's σ/E = {:.3e} (when \
                      the contacts start to fail: the Mohr–Coulomb criterion with tension cut-off of Fig. 3 and how \
-                     failure spreads before the peak); f = σ/(E ε_peak) = {:.3} is the pre-peak non-linearity.",
+                     failure spreads before the peak); f = σ/(E ε_peak) = {:.3} is the pre-peak non-linearity.{}",
                     100.0 * deviation(m, s_ref),
                     e_run,
                     100.0 * deviation(e_run, e_ref),
                     eps,
                     100.0 * deviation(eps, eps_ref),
                     eps_ref,
-                    nonlinear
+                    nonlinear,
+                    standing_after_first_failure(runs, s_ref)
                 ),
             ))
         }
         _ => None,
+    }
+}
+
+/// The seeds whose block stood after its first failure and carried more (their maximum more
+/// than 5 % above the first failure), as a sentence for the why-note of σ (empty when none did).
+fn standing_after_first_failure(runs: &[&SeedRun], s_ref: f64) -> String {
+    let standing: Vec<String> = runs
+        .iter()
+        .filter_map(|r| {
+            let first = first_failure_stress(r).ok()?;
+            let peak = peak_stress(r).ok()?;
+            (peak > 1.05 * first).then(|| {
+                format!(
+                    "seed {} first fails at {:.1} MPa ({:+.1} % of the paper's) and stands, then carries {:.1} MPa",
+                    r.seed,
+                    first,
+                    100.0 * deviation(first, s_ref),
+                    peak
+                )
+            })
+        })
+        .collect();
+    if standing.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " Not every block collapses at its first failure: {}. The branch after a snap-through is \
+             the one the jump's damped relaxation settles on (a static equilibrium either way); the \
+             first-failure row compares the seeds on the same event.",
+            standing.join("; ")
+        )
     }
 }
 
