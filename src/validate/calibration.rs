@@ -272,7 +272,10 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
             out.push(
                 Check::new(
                     &section,
-                    "σ at the first failure (the running maximum where the load first falls 5 % below it)",
+                    &format!(
+                        "σ at the first failure (the running maximum where the load first falls {:.0} % below it)",
+                        100.0 * FIRST_FAILURE_DROP
+                    ),
                     "MPa",
                     Target::Info,
                     &format!(
@@ -421,14 +424,14 @@ fn why_strength(
 }
 
 /// The seeds whose block stood after its first failure and carried more (their maximum more
-/// than 5 % above the first failure), as a sentence for the why-note of σ (empty when none did).
+/// than [`FIRST_FAILURE_DROP`] above the first failure), as a sentence for the why-note of σ (empty when none did).
 fn standing_after_first_failure(runs: &[&SeedRun], s_ref: f64) -> String {
     let standing: Vec<String> = runs
         .iter()
         .filter_map(|r| {
             let first = first_failure_stress(r).ok()?;
             let peak = peak_stress(r).ok()?;
-            (peak > 1.05 * first).then(|| {
+            (peak > (1.0 + FIRST_FAILURE_DROP) * first).then(|| {
                 format!(
                     "seed {} first fails at {:.1} MPa ({:+.1} % of the paper's) and stands, then carries {:.1} MPa",
                     r.seed,
