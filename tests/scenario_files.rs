@@ -263,7 +263,13 @@ fn calibration_blocks() {
         );
         assert_eq!(s.concrete.e_gpa, e);
         assert!(s.reinforcement.is_empty());
-        assert!(s.solver.max_deflection_mm <= 1.0);
+        // the runs stop within 1 % strain of the block's height (past the peak and, for Table 1
+        // compression since session 16, past a first failure the block can stand: 1.5 mm)
+        assert!(
+            s.solver.max_deflection_mm <= 0.01 * depth,
+            "{file}: {}",
+            s.solver.max_deflection_mm
+        );
         let plates = s.plate_specs();
         let got: Vec<_> = plates
             .iter()
