@@ -594,6 +594,34 @@ fn uniaxial_ignores_bending_fields() {
     assert_eq!(s.plate_specs().len(), 2);
 }
 
+/// `loading.platen_friction`: a Coulomb coefficient in [0, 2] of the uniaxial platens; refused
+/// on the plates of a bending test (their ties are bonded).
+#[test]
+fn platen_friction() {
+    let uniaxial = || Text::base().set("[loading]", "kind", "kind = \"uniaxial_compression\"");
+    for (mu, field_value) in [("-0.1", "-0.1"), ("2.5", "2.5"), ("nan", "nan")] {
+        let msg = assert_invalid(
+            uniaxial().add("[loading]", &format!("platen_friction = {mu}")),
+            "loading.platen_friction",
+            field_value,
+        );
+        assert!(msg.contains("lubricated"), "{msg}");
+    }
+    for mu in ["0.0", "0.2", "2.0"] {
+        let s = uniaxial()
+            .add("[loading]", &format!("platen_friction = {mu}"))
+            .result()
+            .expect("a platen friction in [0, 2] is valid");
+        assert_eq!(s.loading.platen_friction, Some(mu.parse().unwrap()));
+    }
+    let msg = assert_invalid(
+        Text::base().add("[loading]", "platen_friction = 0.2"),
+        "loading.platen_friction",
+        "0.2",
+    );
+    assert!(msg.contains("three_point"), "{msg}");
+}
+
 #[test]
 fn bad_name() {
     assert_invalid(

@@ -252,6 +252,30 @@ fn calibration_blocks() {
             38.1,
             28.0,
         ),
+        (
+            "table1_compression_mu0",
+            LoadingKind::UniaxialCompression,
+            160.0,
+            160.0,
+            150.0,
+            26.8,
+        ),
+        (
+            "table1_compression_mu0_1",
+            LoadingKind::UniaxialCompression,
+            160.0,
+            160.0,
+            150.0,
+            26.8,
+        ),
+        (
+            "table1_compression_mu0_2",
+            LoadingKind::UniaxialCompression,
+            160.0,
+            160.0,
+            150.0,
+            26.8,
+        ),
     ];
     for (file, kind, length, depth, t, e) in cases {
         let s = load(&format!("calibration/{file}.toml"));
@@ -265,6 +289,29 @@ fn calibration_blocks() {
         assert!(s.reinforcement.is_empty());
         // the runs stop within 1 % strain of the block's height (past the peak and, for Table 1
         // compression since session 16, past a first failure the block can stand: 1.5 mm)
+        // the platen study: the bonded block's scenario but for its name and platens
+        if let Some(mu) = s.loading.platen_friction {
+            let bonded = load("calibration/table1_compression.toml");
+            let case = rcdem::validate::cases::platen_cases()
+                .into_iter()
+                .find(|c| c.id == file)
+                .expect("a validation case of the platen study");
+            assert!(
+                matches!(case.kind, rcdem::validate::cases::CaseKind::Calibration {
+                    platen_friction: Some(m), ..
+                } if m == mu),
+                "{file}: the case's μ_p is the file's"
+            );
+            let mut same = s.clone();
+            same.name = bonded.name.clone();
+            same.loading.platen_friction = None;
+            let text = |x: &Scenario| toml::to_string(x).expect("a scenario serializes");
+            assert_eq!(
+                text(&same),
+                text(&bonded),
+                "{file} differs from table1_compression"
+            );
+        }
         assert!(
             s.solver.max_deflection_mm <= 0.01 * depth,
             "{file}: {}",

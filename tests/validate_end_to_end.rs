@@ -34,6 +34,7 @@ fn small_tension_block_gives_e_and_sigma_t_in_a_report() {
         CaseKind::Calibration {
             table: Table::One,
             test: BlockTest::Tension,
+            platen_friction: None,
         },
     );
     let report = run_cases(&opts, &[case]).expect("validation runs");

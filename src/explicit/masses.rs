@@ -26,7 +26,6 @@
 //! at once, and a body whose contacts all broke must not become massless).
 
 use crate::interaction::{Interaction, Kind, Kinematics};
-use crate::law::Law;
 use crate::model::{Model, FIXED};
 
 /// How the masses are scaled.
@@ -83,8 +82,8 @@ pub fn contribution(kind: Kind, kin: &Kinematics, k: &[f64; 3]) -> [[f64; 2]; 2]
 }
 
 /// Stiffnesses entering the masses of one interaction: its current secant, at least `floor`
-/// times the elastic value per component; the elastic stiffness itself for an elasto-plastic
-/// law (bar joint, bond interface).
+/// times the elastic value per component; the elastic stiffness itself for a plastic law (bar
+/// joint, bond interface, frictional platen tie: [`crate::law::Law::is_plastic`]).
 ///
 /// Decision: plastic flow does not soften a joint or a bond — it unloads with its full elastic
 /// stiffness at the next reversal, which in a relaxation comes within a few cycles. Masses from
@@ -94,7 +93,7 @@ pub fn contribution(kind: Kind, kin: &Kinematics, k: &[f64; 3]) -> [[f64; 2]; 2]
 /// 0.2–0.3 for 100,000 cycles (AE8 and AE10 with K = 5, seed 2: the dynamic jump failed).
 pub fn mass_stiffness(i: &Interaction, floor: f64) -> [f64; 3] {
     let e = i.law.elastic_stiffness();
-    if matches!(i.law, Law::ElastoPlastic(_)) {
+    if i.law.is_plastic() {
         return e;
     }
     let s = i.response.secant;
@@ -137,6 +136,7 @@ mod tests {
     use crate::interaction::{
         bar_bar::Joint, bar_particle::Interface, particle_particle::DiscPair, point_contact,
     };
+    use crate::law::Law;
     use approx::assert_relative_eq;
 
     /// An inclined contact of unequal discs: Eq. 4 `2(k_n + k_s)` and Eq. 5

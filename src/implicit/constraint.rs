@@ -137,7 +137,7 @@ fn dissipation(model: &Model, h_out: &mut [f64]) -> f64 {
         let active = st.damaging
             || st.slipping
             || (inter.law.can_damage() && c.damage > 0.0 && c.damage < 1.0)
-            || (matches!(inter.law, Law::ElastoPlastic(_)) && c.slip != 0.0);
+            || (inter.law.is_plastic() && c.slip != 0.0);
         if !active {
             continue;
         }

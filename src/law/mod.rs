@@ -11,11 +11,13 @@
 pub mod elastic;
 pub mod elastoplastic;
 pub mod mohr_coulomb;
+pub mod platen_friction;
 pub mod rokugo;
 
 pub use elastic::Elastic;
 pub use elastoplastic::ElastoPlastic;
 pub use mohr_coulomb::MohrCoulomb;
+pub use platen_friction::PlatenFriction;
 pub use rokugo::Softening;
 
 /// Relative displacements of one interaction in its local frame (mm, mm, rad).
@@ -83,8 +85,10 @@ pub enum Law {
     MohrCoulomb(MohrCoulomb),
     /// Bar–bar joint (axial yield) or bar–particle interface (bond plateau).
     ElastoPlastic(ElastoPlastic),
-    /// Linear elastic (plate ties).
+    /// Linear elastic (plate ties, bonded).
     Elastic(Elastic),
+    /// Plate tie with Coulomb friction along the platen (`loading.platen_friction`).
+    PlatenFriction(PlatenFriction),
 }
 
 impl Law {
@@ -113,6 +117,7 @@ impl Law {
             Law::MohrCoulomb(l) => l.respond_full(h, rel, d_min, frozen),
             Law::ElastoPlastic(l) => l.respond(h, rel),
             Law::Elastic(l) => l.respond(h, rel),
+            Law::PlatenFriction(l) => l.respond(h, rel),
         }
     }
 
@@ -139,6 +144,7 @@ impl Law {
             Law::MohrCoulomb(l) => [l.kn, l.ks, 0.0],
             Law::ElastoPlastic(l) => l.k,
             Law::Elastic(l) => l.k,
+            Law::PlatenFriction(l) => l.k,
         }
     }
 
@@ -154,8 +160,14 @@ impl Law {
                 };
                 [a, a, a]
             }
-            Law::Elastic(_) => [1.0; 3],
+            Law::Elastic(_) | Law::PlatenFriction(_) => [1.0; 3],
         }
+    }
+
+    /// Whether the law slips plastically without softening (bar yield, bond plateau, platen
+    /// friction): such an interaction unloads with its elastic stiffness.
+    pub fn is_plastic(&self) -> bool {
+        matches!(self, Law::ElastoPlastic(_) | Law::PlatenFriction(_))
     }
 
     /// Whether the law can soften (damage).

@@ -6,7 +6,7 @@ use crate::interaction::{
     bar_bar::Joint, bar_particle::Interface, particle_particle::DiscPair, point_contact,
     Interaction, Kind,
 };
-use crate::law::{Elastic, ElastoPlastic, Law, MohrCoulomb};
+use crate::law::{Elastic, ElastoPlastic, Law, MohrCoulomb, PlatenFriction};
 use crate::packing::{Face, Packing, ParticleKind, PlateRole};
 use crate::scenario::{LoadingKind, Scenario};
 
@@ -193,7 +193,9 @@ impl Model {
                 Law::ElastoPlastic(ElastoPlastic { k, f_max }),
             ));
         }
-        // plate ties: mirror particle of the same radius, contact point on the face (SPEC §3.4)
+        // plate ties: mirror particle of the same radius, contact point on the face (SPEC §3.4);
+        // bonded in shear, or with Coulomb friction along the platen (`loading.platen_friction`)
+        let platen_mu = s.loading.platen_friction;
         let e1 = e_c / (1.0 - c.poisson * c.poisson);
         let e2 = e_c / (2.0 * (1.0 + c.poisson));
         for &(ip, iq) in &p.ties {
@@ -206,16 +208,12 @@ impl Model {
             let l = 2.0 * dist;
             let h = 2.0 * q.r;
             let kin = point_contact::kinematics([pl.x, pl.y_face], [q.x, q.y], [q.x, pl.y_face], n);
-            let law = Elastic {
-                k: [e1 * h * t / l, e2 * h * t / l, 0.0],
+            let k = [e1 * h * t / l, e2 * h * t / l, 0.0];
+            let law = match platen_mu {
+                Some(mu) => Law::PlatenFriction(PlatenFriction { k, mu }),
+                None => Law::Elastic(Elastic { k }),
             };
-            interactions.push(Interaction::new(
-                Kind::PlateTie,
-                plate0 + ip,
-                iq,
-                kin,
-                Law::Elastic(law),
-            ));
+            interactions.push(Interaction::new(Kind::PlateTie, plate0 + ip, iq, kin, law));
         }
         // fixities, load pattern, gauges
         let mut fixed = vec![[false; 3]; bodies.len()];

@@ -132,8 +132,13 @@ impl Scenario {
                 s
             }
             LoadingKind::UniaxialTension | LoadingKind::UniaxialCompression => format!(
-                "loading: {}, plates over the whole top and bottom faces",
-                l.kind.as_str()
+                "loading: {}, plates over the whole top and bottom faces, {}",
+                l.kind.as_str(),
+                match l.platen_friction {
+                    Some(mu) =>
+                        format!("holding the block by Coulomb friction μ_p = {}", short(mu)),
+                    None => "tied to the block (bonded in shear)".to_string(),
+                }
             ),
         };
         let mut v = vec![head];

@@ -36,6 +36,11 @@ pub const MIN_AGGREGATE_TO_FILLER: f64 = 0.5;
 /// typing errors (and values such as `1e308` overflow the stiffness matrices to infinity).
 pub const MAX_MODULUS_GPA: f64 = 1000.0;
 
+/// Largest platen friction coefficient accepted [decided]: steel platens on concrete have
+/// μ ≈ 0.1–0.6 and a rough platen stays below 1; far above it the tie sticks at any load, which
+/// the bonded tie (the field left out) already is.
+pub const MAX_PLATEN_FRICTION: f64 = 2.0;
+
 /// Thinnest bar accepted (mm) [decided]: thinner than any reinforcing wire; below it the bar's
 /// axial and bending stiffness vanish against the concrete's and the system loses its
 /// conditioning (at 1e-300 mm it is singular).
@@ -629,6 +634,18 @@ fn loading(c: &Checker, l: &Loading, s: &Specimen) -> Check {
             } else if let Some(v) = l.load_spacing_mm {
                 c.finite("loading.load_spacing_mm", v)?;
             }
+            if let Some(mu) = l.platen_friction {
+                return Err(c.invalid(
+                    "loading.platen_friction",
+                    toml_number(mu),
+                    format!(
+                        "platen friction applies to the platens of uniaxial_tension and \
+                         uniaxial_compression, not to the plates of loading.kind = \"{}\" (their \
+                         ties are bonded, SPEC §3.4); remove the field",
+                        l.kind.as_str()
+                    ),
+                ));
+            }
             Ok(())
         }
         LoadingKind::UniaxialTension | LoadingKind::UniaxialCompression => {
@@ -642,6 +659,15 @@ fn loading(c: &Checker, l: &Loading, s: &Specimen) -> Check {
                 if let Some(v) = v {
                     c.finite(field, v)?;
                 }
+            }
+            if let Some(mu) = l.platen_friction {
+                c.number(
+                    "loading.platen_friction",
+                    mu,
+                    Range::new(Included(0.0), Included(MAX_PLATEN_FRICTION)),
+                    "a Coulomb coefficient: 0 for lubricated platens, about 0.1–0.6 for steel on \
+                     concrete; leave the field out for platens bonded to the block",
+                )?;
             }
             Ok(())
         }

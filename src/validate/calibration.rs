@@ -134,9 +134,18 @@ fn slope_modulus(run: &SeedRun) -> Result<f64, String> {
 
 /// Checks and why-notes of one calibration case over its seed runs.
 pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>, Vec<Why>) {
-    let CaseKind::Calibration { table, test } = case.kind else {
+    let CaseKind::Calibration {
+        table,
+        test,
+        platen_friction,
+    } = case.kind
+    else {
         return (Vec::new(), Vec::new());
     };
+    // a block of the platen study: information rows, named by its friction coefficient
+    let platen = platen_friction
+        .map(|mu| format!(", platens with Coulomb friction μ_p = {mu}"))
+        .unwrap_or_default();
     let rows = refs.macro_table(table);
     let src = table.macro_label();
     let section = table.section();
@@ -149,10 +158,11 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
     let mut why = Vec::new();
     // elastic constants: from the tension block for Table 1 (its compression block is the same
     // packing), from the compression block for Table 3 (the only one)
-    let elastic_here = matches!(
-        (table, test),
-        (Table::One, BlockTest::Tension) | (Table::Three, _)
-    );
+    let elastic_here = platen_friction.is_none()
+        && matches!(
+            (table, test),
+            (Table::One, BlockTest::Tension) | (Table::Three, _)
+        );
     if elastic_here {
         let lin: Vec<(u64, Result<LinearMacro, String>)> = runs
             .iter()
@@ -224,7 +234,7 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
         out.push(
             Check::new(
                 &section,
-                &format!("E, initial slope of the {test_name} run (first step)"),
+                &format!("E, initial slope of the {test_name} run (first step){platen}"),
                 "GPa",
                 Target::Info,
                 &format!("{src}: {e_ref} GPa"),
@@ -243,25 +253,39 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
         let s: Vec<(u64, Result<f64, String>)> =
             runs.iter().map(|r| (r.seed, peak_stress(r))).collect();
         let (m, d) = aggregate(&s, "MPa", 2);
-        let tsrc = if test == BlockTest::Tension {
-            src.to_string()
+        let c = if platen_friction.is_some() {
+            Check::new(
+                &section,
+                &format!("{label}{platen}"),
+                "MPa",
+                Target::Info,
+                &format!(
+                    "{src}: {s_ref} MPa (the paper does not say how its platens hold the block; the \
+                     target row above uses the bonded ties of SPEC §3.4)"
+                ),
+                m,
+            )
         } else {
-            format!("{src} (tolerance ours)")
-        };
-        let c = Check::new(
-            &section,
-            label,
-            "MPa",
-            Target::Within {
-                reference: s_ref,
-                tolerance: tol,
-            },
-            &tsrc,
-            m,
-        )
+            let tsrc = if test == BlockTest::Tension {
+                src.to_string()
+            } else {
+                format!("{src} (tolerance ours)")
+            };
+            Check::new(
+                &section,
+                label,
+                "MPa",
+                Target::Within {
+                    reference: s_ref,
+                    tolerance: tol,
+                },
+                &tsrc,
+                m,
+            )
+        }
         .with_detail(d)
         .with_commands(commands.clone());
-        why.extend(why_strength(&c, rows, runs));
+        why.extend(why_strength(&c, rows, runs, test));
         out.push(c);
         if test == BlockTest::Compression {
             let f: Vec<(u64, Result<f64, String>)> = runs
@@ -273,7 +297,7 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
                 Check::new(
                     &section,
                     &format!(
-                        "σ at the first failure (the running maximum where the load first falls {:.0} % below it)",
+                        "σ at the first failure (the running maximum where the load first falls {:.0} % below it){platen}",
                         100.0 * FIRST_FAILURE_DROP
                     ),
                     "MPa",
@@ -369,6 +393,7 @@ fn why_strength(
     c: &Check,
     rows: &[super::reference::MacroProperty],
     runs: &[&SeedRun],
+    test: BlockTest,
 ) -> Option<Why> {
     match &c.verdict {
         super::check::Verdict::NoData(reason) => Some(Why::new(
@@ -407,7 +432,7 @@ fn why_strength(
                      the run E = {:.2} GPa is {:+.1} % off the paper's (the contact network, see E); the strain at \
                      the peak (plate displacement / height) {:.3e} is {:+.1} % off the paper's σ/E = {:.3e} (when \
                      the contacts start to fail: the Mohr–Coulomb criterion with tension cut-off of Fig. 3 and how \
-                     failure spreads before the peak); f = σ/(E ε_peak) = {:.3} is the pre-peak non-linearity.{}",
+                     failure spreads before the peak); f = σ/(E ε_peak) = {:.3} is the pre-peak non-linearity.{}{}",
                     100.0 * deviation(m, s_ref),
                     e_run,
                     100.0 * deviation(e_run, e_ref),
@@ -415,7 +440,15 @@ fn why_strength(
                     100.0 * deviation(eps, eps_ref),
                     eps_ref,
                     nonlinear,
-                    standing_after_first_failure(runs, s_ref)
+                    standing_after_first_failure(runs, s_ref),
+                    if test == BlockTest::Compression {
+                        " The platens are tied to the block in shear (SPEC §3.4): they hold its ends \
+                         against lateral expansion as glued platens would, so that the free sides \
+                         spall while the core stays whole; the rows on platens with Coulomb friction \
+                         μ_p measure how much of σ_c that end restraint decides."
+                    } else {
+                        ""
+                    }
                 ),
             ))
         }

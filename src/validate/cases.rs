@@ -42,8 +42,15 @@ pub enum BlockTest {
 /// What a case validates.
 #[derive(Debug, Clone, PartialEq)]
 pub enum CaseKind {
-    /// A calibration block (macro E, ν, strength, fracture energy).
-    Calibration { table: Table, test: BlockTest },
+    /// A calibration block (macro E, ν, strength, fracture energy). With `platen_friction`
+    /// (the scenario's `loading.platen_friction`), a block of the platen study: its platens hold
+    /// the block by Coulomb friction instead of the bonded ties of SPEC §3.4, and its rows are
+    /// information beside the bonded block's targets.
+    Calibration {
+        table: Table,
+        test: BlockTest,
+        platen_friction: Option<f64>,
+    },
     /// A Bosco et al. (1990) beam: Table 2 label ("AE4") and the bond factor K.
     Bosco { label: String, k: f64 },
     /// A Bažant–Kazemi (1991) beam of effective depth `d_mm`.
@@ -84,6 +91,7 @@ pub fn calibration_cases() -> Vec<Case> {
             CaseKind::Calibration {
                 table: Table::One,
                 test: BlockTest::Tension,
+                platen_friction: None,
             },
         ),
         Case::new(
@@ -92,6 +100,7 @@ pub fn calibration_cases() -> Vec<Case> {
             CaseKind::Calibration {
                 table: Table::One,
                 test: BlockTest::Compression,
+                platen_friction: None,
             },
         ),
         Case::new(
@@ -100,9 +109,34 @@ pub fn calibration_cases() -> Vec<Case> {
             CaseKind::Calibration {
                 table: Table::Three,
                 test: BlockTest::Compression,
+                platen_friction: None,
             },
         ),
     ]
+}
+
+/// The platen study of the Table 1 compression block: the same block and seeds on platens with
+/// Coulomb friction μ_p = 0 (lubricated), 0.1 and 0.2 (dry steel), beside the bonded platens of
+/// the target row — how much of σ_c the end restraint decides (session 17).
+pub fn platen_cases() -> Vec<Case> {
+    [
+        ("table1_compression_mu0", 0.0),
+        ("table1_compression_mu0_1", 0.1),
+        ("table1_compression_mu0_2", 0.2),
+    ]
+    .iter()
+    .map(|&(id, mu)| {
+        Case::new(
+            id,
+            &format!("scenarios/calibration/{id}.toml"),
+            CaseKind::Calibration {
+                table: Table::One,
+                test: BlockTest::Compression,
+                platen_friction: Some(mu),
+            },
+        )
+    })
+    .collect()
 }
 
 /// The Bosco beams of Table 2: AE0–AE10 with K = 0.001 and AE4–AE10 with K = 5.
@@ -156,6 +190,7 @@ pub fn shear_cases() -> Vec<Case> {
 /// Every case of the full validation.
 pub fn full_cases() -> Vec<Case> {
     let mut cases = calibration_cases();
+    cases.extend(platen_cases());
     cases.extend(bosco_cases());
     cases.extend(shear_cases());
     cases

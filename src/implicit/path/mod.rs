@@ -435,6 +435,10 @@ struct Audit {
 
 /// Load per unit `f̂` at which the first interaction starts to damage, slip or yield along
 /// `u_base + λ u1` (the linear response `u1` to `f̂`), by bisection on λ; ∞ if none does.
+///
+/// The slip of a frictional platen tie does not count: its Coulomb limit `μ_p |F_n|` grows with
+/// the load as its shear does, so along a proportional path a tie slips from λ = 0⁺ or never —
+/// it bounds no first step (counted, the bound would be 0).
 fn first_damage_load(st: &mut State, u_base: &[f64], u1: &[f64]) -> f64 {
     let mut trial = vec![0.0; u1.len()];
     let mut leaves_elastic = |st: &mut State, lam: f64| {
@@ -442,7 +446,11 @@ fn first_damage_load(st: &mut State, u_base: &[f64], u1: &[f64]) -> f64 {
             *t = b + lam * d;
         }
         let ev = st.evaluate(&trial, false);
-        ev.damaging > 0 || ev.slipping > 0
+        ev.damaging > 0
+            || (ev.slipping > 0
+                && st.model.interactions.iter().any(|i| {
+                    i.response.status.slipping && !matches!(i.law, Law::PlatenFriction(_))
+                }))
     };
     let (mut lo, mut hi) = (0.0, st.f_scale.max(1e-9));
     let mut found = false;
