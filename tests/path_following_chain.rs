@@ -262,3 +262,37 @@ fn newton_on_the_consistent_tangent_follows_the_same_exact_snap_back() {
         its(&secant)
     );
 }
+
+/// `min_load_fraction_after`: the load-drop stop is armed only once the peak has reached it.
+/// Armed below the chain's peak (0.99 T0) it stops the run at half the peak; armed above it, the
+/// run goes on down the softening branch to its deflection stop (at the load 0.3 T0).
+#[test]
+fn the_load_drop_stop_waits_for_its_arming_load() {
+    let n = 5;
+    let stop = |after: f64| {
+        let mut m = chain(n, n / 2, None);
+        let s = Settings {
+            min_load_fraction: 0.5,
+            min_load_fraction_after: after,
+            max_deflection: chain_exact(n, 0.3 * T0),
+            ..settings(Control::Auto)
+        };
+        let out = run(&mut m, &s, &mut NoObserver).unwrap();
+        assert!(out.failure.is_none(), "{:?}", out.failure);
+        assert!(out.completed, "{}", out.stop_reason);
+        let last = out.records.last().expect("steps").load_kn * 1e3;
+        (out.stop_reason, last)
+    };
+    let (reason, last) = stop(0.9 * T0);
+    assert!(reason.starts_with("load fell below 0.5"), "{reason}");
+    assert!(
+        last < 0.5 * 0.99 * T0 && last > 0.3 * T0,
+        "armed: ended at {last} N"
+    );
+    let (reason, last) = stop(1.1 * T0);
+    assert!(reason.starts_with("deflection reached"), "{reason}");
+    assert!(
+        last <= 0.3 * T0 * (1.0 + 1e-6),
+        "not armed: ended at {last} N"
+    );
+}

@@ -623,6 +623,29 @@ fn platen_friction() {
 }
 
 #[test]
+fn load_drop_stop_gate() {
+    assert_invalid(
+        Text::base().add("[solver]", "min_load_fraction_after_kn = -1.0"),
+        "solver.min_load_fraction_after_kn",
+        "-1.0",
+    );
+    let s = Text::base()
+        .add("[solver]", "min_load_fraction_after_kn = 4.5")
+        .result()
+        .expect("a gate in kN is valid");
+    assert_eq!(s.solver.min_load_fraction_after_kn, 4.5);
+    assert_eq!(
+        Text::base()
+            .result()
+            .expect("valid")
+            .solver
+            .min_load_fraction_after_kn,
+        0.0,
+        "armed from the first step by default"
+    );
+}
+
+#[test]
 fn bad_name() {
     assert_invalid(
         Text::base().set("", "name", "name = \"a/b\""),

@@ -153,6 +153,7 @@ fn bosco_geometry_materials_and_plates() {
 
 #[test]
 fn bazant_kazemi_geometry_and_steel() {
+    let mut gate = 0.0;
     for (file, d, a_s) in [
         ("d40", 40.64, 25.8),
         ("d61", 60.96, 39.0),
@@ -196,13 +197,16 @@ fn bazant_kazemi_geometry_and_steel() {
             (c.friction, c.gf_tension_n_per_m, c.gf_shear_n_per_m),
             (0.2, 10.0, 500.0)
         );
-        // the validation reads the peak and the diagonal crack: stop at half the peak, and
-        // leave room for the flexural cracks that spread contact by contact before it
+        // the validation reads the peak and the diagonal crack: stop 15 % below the peak (its
+        // peak rule) once the peak has passed the flexural cracks' drops (the gate grows with the
+        // beam), and leave room for the flexural cracks that spread contact by contact before it
         assert_eq!(
             (s.solver.min_load_fraction, s.solver.max_steps),
-            (0.5, 12000),
+            (0.85, 12000),
             "{file}"
         );
+        assert!(s.solver.min_load_fraction_after_kn > gate, "{file}");
+        gate = s.solver.min_load_fraction_after_kn;
         let plates = s.plate_specs();
         assert_eq!(plates.len(), 4);
         let mid = sp.length_mm / 2.0;

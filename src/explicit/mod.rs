@@ -92,6 +92,9 @@ pub struct ExplicitSettings {
     pub max_deflection: f64,
     /// Stop when the load falls below this fraction of the peak after it (default 0.05).
     pub min_load_fraction: f64,
+    /// Load (N) the peak must have reached before `min_load_fraction` can stop the run
+    /// (default 0).
+    pub min_load_fraction_after: f64,
     /// Increment cap (default 2000).
     pub max_steps: usize,
     /// Start each increment from a prediction (default true): the linear solution for the first, the
@@ -138,6 +141,7 @@ impl Default for ExplicitSettings {
             increment_fraction: 0.1,
             max_deflection: f64::INFINITY,
             min_load_fraction: 0.05,
+            min_load_fraction_after: 0.0,
             max_steps: 2000,
             predictor: true,
             quasi_static_ratio: 0.05,
@@ -175,6 +179,7 @@ impl ExplicitSettings {
             max_cycles: p.max_cycles,
             max_deflection: p.max_deflection_mm,
             min_load_fraction: p.min_load_fraction,
+            min_load_fraction_after: p.min_load_fraction_after_kn * 1e3,
             max_steps: p.max_steps,
             ..ExplicitSettings::default()
         }
@@ -531,7 +536,11 @@ pub fn run_with_report(
             stop_reason = format!("deflection reached {:.4} mm", settings.max_deflection);
             break;
         }
-        if peak > 0.0 && p < settings.min_load_fraction * peak && delta > peak_deflection {
+        if peak > 0.0
+            && peak >= settings.min_load_fraction_after
+            && p < settings.min_load_fraction * peak
+            && delta > peak_deflection
+        {
             completed = true;
             stop_reason = format!("load fell below {} of the peak", settings.min_load_fraction);
             break;

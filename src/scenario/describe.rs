@@ -198,8 +198,16 @@ impl Scenario {
                 ));
             }
         }
+        let armed = if p.min_load_fraction_after_kn > 0.0 {
+            format!(
+                " (once the peak has reached {} kN)",
+                short(p.min_load_fraction_after_kn)
+            )
+        } else {
+            String::new()
+        };
         v.push(format!(
-            "  stop at deflection {} mm, at load < {} × peak after the peak, or after {} steps",
+            "  stop at deflection {} mm, at load < {} × peak after the peak{armed}, or after {} steps",
             short(p.max_deflection_mm),
             short(p.min_load_fraction),
             p.max_steps

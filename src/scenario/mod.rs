@@ -200,6 +200,12 @@ pub struct SolverParams {
     /// Stop when the load falls below this fraction of the peak after it (default 0.05).
     #[serde(default = "default_min_load_fraction")]
     pub min_load_fraction: f64,
+    /// The stop of `min_load_fraction` is armed only once the load has reached this (kN;
+    /// default 0: armed from the first step). For beams whose load drops at flexural cracks
+    /// before their peak (the Bažant–Kazemi shear beams fall 21–27 % below running maxima of
+    /// 30–70 % of their peak).
+    #[serde(default)]
+    pub min_load_fraction_after_kn: f64,
     /// Step cap (default 2000).
     #[serde(default = "default_max_steps")]
     pub max_steps: usize,

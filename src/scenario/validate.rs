@@ -710,6 +710,12 @@ fn solver(c: &Checker, scenario: &Scenario) -> Check {
         Range::new(Included(0.0), Excluded(1.0)),
         "",
     )?;
+    c.number(
+        "solver.min_load_fraction_after_kn",
+        p.min_load_fraction_after_kn,
+        Range::new(Included(0.0), Unbounded),
+        "a load in kN (0: the load-drop stop is armed from the first step)",
+    )?;
     c.count("solver.max_steps", p.max_steps as u64, 1)?;
     c.count("solver.max_iterations", p.max_iterations as u64, 1)?;
     c.number(

@@ -39,6 +39,8 @@ pub struct Settings {
     pub max_steps: usize,
     pub max_deflection: f64,
     pub min_load_fraction: f64,
+    /// Load (N) the peak must have reached before `min_load_fraction` can stop the run.
+    pub min_load_fraction_after: f64,
     /// Halvings of a failing step before the control is switched (SPEC: 6).
     pub max_halvings: usize,
     /// Anderson memory (0 = plain secant iteration).
@@ -94,6 +96,7 @@ impl Default for Settings {
             max_steps: 2000,
             max_deflection: f64::INFINITY,
             min_load_fraction: 0.05,
+            min_load_fraction_after: 0.0,
             max_halvings: 6,
             anderson: 5,
             lock_damage: false,
@@ -134,6 +137,7 @@ impl Settings {
             max_steps: p.max_steps,
             max_deflection: p.max_deflection_mm,
             min_load_fraction: p.min_load_fraction,
+            min_load_fraction_after: p.min_load_fraction_after_kn * 1e3,
             consistent_tangent: p.consistent_tangent,
             ..Settings::default()
         }
@@ -996,7 +1000,10 @@ pub fn run(
             stop_reason = format!("deflection reached {:.4} mm", settings.max_deflection);
             break;
         }
-        if st.peak > 0.0 && st.lam < settings.min_load_fraction * st.peak && defl > deflection_peak
+        if st.peak > 0.0
+            && st.peak >= settings.min_load_fraction_after
+            && st.lam < settings.min_load_fraction * st.peak
+            && defl > deflection_peak
         {
             completed = true;
             stop_reason = format!("load fell below {} of the peak", settings.min_load_fraction);
