@@ -110,24 +110,27 @@ mod tests {
     }
 
     /// Past the limit the shear force is μ_p |F_n|, the slip is kept on unloading and its work
-    /// μ_p |F_n| Δδ_s^p is booked: W = E + D along a path at constant normal force.
+    /// is booked: W = E + D along a path at constant normal force (compressed first, then
+    /// sheared), and along the proportional path of one step from rest (the slide starts at
+    /// once; F_s = t μ_p |F_n| over t ∈ [0, 1], W_s = ½ μ_p |F_n| δ_s).
     #[test]
     fn slides_at_mu_n_and_balances_energy() {
         let law = tie(0.5);
         let dn = -1e-3; // F_n = −100 N, capacity 50 N, elastic shear limit 1.25e-3 mm
-        let (r, h) = law.respond(&History::default(), [dn, 5e-3, 0.0]);
+        let e_n = 0.5 * 1.0e5 * dn * dn;
+        let (_, pressed) = law.respond(&History::default(), [dn, 0.0, 0.0]);
+        let (r, h) = law.respond(&pressed, [dn, 5e-3, 0.0]);
         assert_relative_eq!(r.force[1], 50.0, max_relative = 1e-12);
         assert_relative_eq!(h.slip, 5e-3 - 1.25e-3, max_relative = 1e-12);
         assert!(r.status.slipping);
-        assert_relative_eq!(
-            r.secant[1],
-            SLIP_MATRIX_FRACTION * 4.0e4,
-            max_relative = 1e-12
-        );
-        // work of the shear force from 0 to 5e-3 mm: ½·50·1.25e-3 + 50·3.75e-3
+        assert_relative_eq!(r.secant[1], SLIP_MATRIX_FRACTION * 4.0e4, max_relative = 1e-12);
         let w_s = 0.5 * 50.0 * 1.25e-3 + 50.0 * 3.75e-3;
-        let e_s = r.stored - 0.5 * 1.0e5 * dn * dn;
-        assert_relative_eq!(w_s, e_s + h.dissipated_friction, max_relative = 1e-12);
+        assert_relative_eq!(w_s, r.stored - e_n + h.dissipated_friction, max_relative = 1e-12);
+        // one proportional step from rest
+        let (r1, h1) = law.respond(&History::default(), [dn, 5e-3, 0.0]);
+        assert_relative_eq!(r1.force[1], 50.0, max_relative = 1e-12);
+        let w_s = 0.5 * 50.0 * 5e-3;
+        assert_relative_eq!(w_s, r1.stored - e_n + h1.dissipated_friction, max_relative = 1e-12);
         // unloading by 1e-3 mm: elastic, the slip stays
         let (r2, h2) = law.respond(&h, [dn, 4e-3, 0.0]);
         assert_relative_eq!(r2.force[1], 50.0 - 40.0, max_relative = 1e-12);
