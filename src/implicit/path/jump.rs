@@ -287,6 +287,7 @@ impl State<'_> {
                 Stage::Relaxed(r) => r,
             };
             trace_stage(step, "adaptive damping", &r);
+            trace_worst_bodies(step, self.model, &dy, &r);
             if !r.diverged {
                 break;
             }
@@ -305,6 +306,7 @@ impl State<'_> {
                 Stage::Relaxed(r) => r,
             };
             trace_stage(step, "local damping", &r);
+            trace_worst_bodies(step, self.model, &dy, &r);
             if !r.converged && (r.diverged || r.ratio > adaptive.2.ratio) {
                 // the local damping ended further from equilibrium than the adaptive damping
                 // (Bažant–Kazemi d = 40.64 mm seed 2 at its running maximum: 5.9e-3 after the
@@ -553,6 +555,65 @@ fn trace_stage(step: usize, stage: &str, r: &crate::explicit::relax::Relaxed) {
             r.load * 1e-3,
             r.kinetic,
             r.stored
+        );
+    }
+}
+
+/// Under `RCDEM_TRACE`, after a stage that did not converge: the five bodies with the largest
+/// unbalanced force (free equations), with their kind, centre, speed and how many of their
+/// interactions still carry (damage below 1) — where a relaxation that stalls is held up.
+fn trace_worst_bodies(
+    step: usize,
+    model: &crate::model::Model,
+    dy: &crate::explicit::Dynamics,
+    r: &crate::explicit::relax::Relaxed,
+) {
+    if r.converged || std::env::var_os("RCDEM_TRACE").is_none() {
+        return;
+    }
+    let eq_of = |b: usize| model.dofs.eq[b];
+    let free = |e: usize| e != crate::model::FIXED;
+    let mut rows: Vec<(f64, usize)> = (0..model.bodies.len())
+        .map(|b| {
+            let f2: f64 = eq_of(b)[..2]
+                .iter()
+                .filter(|&&e| free(e))
+                .map(|&e| (dy.f_ext[e] - dy.f_int[e]).powi(2))
+                .sum();
+            (f2.sqrt(), b)
+        })
+        .collect();
+    rows.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut carrying = vec![0usize; model.bodies.len()];
+    let mut total = vec![0usize; model.bodies.len()];
+    for i in &model.interactions {
+        for b in [i.a, i.b] {
+            total[b] += 1;
+            carrying[b] += (i.committed.damage < 1.0) as usize;
+        }
+    }
+    for &(f, b) in rows.iter().take(5) {
+        let body = &model.bodies[b];
+        let e = eq_of(b);
+        let speed: f64 = e[..2]
+            .iter()
+            .filter(|&&e| free(e))
+            .map(|&e| dy.v[e].powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let m = if free(e[2]) {
+            (dy.f_ext[e[2]] - dy.f_int[e[2]]).abs()
+        } else {
+            0.0
+        };
+        eprintln!(
+            "jump {step}:   body {b} ({}, size {:.2} mm) at ({:.1}, {:.1}) mm: |F| {f:.3e} N, |M| {m:.3e} N·mm, speed {speed:.3e}, {} of {} interactions carrying",
+            body.kind.name(),
+            body.size,
+            body.x[0],
+            body.x[1],
+            carrying[b],
+            total[b]
         );
     }
 }
