@@ -559,9 +559,10 @@ fn trace_stage(step: usize, stage: &str, r: &crate::explicit::relax::Relaxed) {
     }
 }
 
-/// Under `RCDEM_TRACE`, after a stage that did not converge: the five bodies with the largest
-/// unbalanced force (free equations), with their kind, centre, speed and how many of their
-/// interactions still carry (damage below 1) — where a relaxation that stalls is held up.
+/// Under `RCDEM_TRACE`, after a stage that did not converge: the five particles or bar
+/// segments with the largest unbalanced force (free equations; the plates' rows hold the
+/// loading's reaction), with their kind, centre, speed and how many of their interactions are
+/// not fully damaged — where a relaxation that stalls is held up.
 fn trace_worst_bodies(
     step: usize,
     model: &crate::model::Model,
@@ -573,7 +574,7 @@ fn trace_worst_bodies(
     }
     let eq_of = |b: usize| model.dofs.eq[b];
     let free = |e: usize| e != crate::model::FIXED;
-    let mut rows: Vec<(f64, usize)> = (0..model.bodies.len())
+    let mut rows: Vec<(f64, usize)> = (0..model.particles + model.segments)
         .map(|b| {
             let f2: f64 = eq_of(b)[..2]
                 .iter()
@@ -607,7 +608,7 @@ fn trace_worst_bodies(
             0.0
         };
         eprintln!(
-            "jump {step}:   body {b} ({}, size {:.2} mm) at ({:.1}, {:.1}) mm: |F| {f:.3e} N, |M| {m:.3e} N·mm, speed {speed:.3e}, {} of {} interactions carrying",
+            "jump {step}:   body {b} ({}, size {:.2} mm) at ({:.1}, {:.1}) mm: |F| {f:.3e} N, |M| {m:.3e} N·mm, speed {speed:.3e}, {} of {} interactions not fully damaged",
             body.kind.name(),
             body.size,
             body.x[0],
