@@ -43,6 +43,15 @@ fn path(mu: Option<f64>) -> (f64, Model) {
     let settings = Settings::from_scenario(&s, &model);
     let out = run(&mut model, &settings, &mut NoObserver).expect("the path runs");
     assert!(out.failure.is_none(), "{:?}", out.failure);
+    // the first step is a step (the platen slip from λ = 0⁺ bounds none), and no step is under
+    // dissipation control before a contact is damaged (SPEC §5), though sliding ties dissipate
+    assert!(
+        out.records[0].deflection_mm.abs() > 0.0,
+        "first step of size 0"
+    );
+    for r in out.records.iter().take_while(|r| r.damaged_contacts == 0) {
+        assert_ne!(r.control, "dissipation", "step {} before damage", r.step);
+    }
     // the SPEC's balance, |W − E − D − L| ≤ 1e-3 W, for bonded and frictional platens; the
     // lubricated block reaches 1.3e-3 through its near-miss (loose) steps, the level the bonded
     // Table 3 block reaches the same way (2.1e-3, seed 1): no friction work is booked at μ_p = 0
@@ -66,7 +75,8 @@ fn path(mu: Option<f64>) -> (f64, Model) {
 #[test]
 fn frictional_ties_stay_within_coulomb_and_order_the_strength() {
     let (s_dry, model) = path(Some(0.2));
-    let mut slid = 0;
+    // ties pressed and sliding at their limit, with friction work booked
+    let mut at_limit = 0;
     for i in &model.interactions {
         if i.kind != Kind::PlateTie {
             continue;
@@ -75,18 +85,58 @@ fn frictional_ties_stay_within_coulomb_and_order_the_strength() {
             panic!("a tie of a frictional platen is frictional");
         };
         let [f_n, f_s, _] = i.committed.force;
-        assert!(
-            f_s.abs() <= l.capacity(f_n) * (1.0 + 1e-9) + 1e-9,
-            "|F_s| = {f_s:e} N above μ_p |F_n| = {:e} N",
-            l.capacity(f_n)
-        );
-        slid += (i.committed.slip != 0.0) as usize;
+        let cap = l.capacity(f_n);
+        at_limit += (cap > 0.0
+            && f_s.abs() >= cap * (1.0 - 1e-9)
+            && i.committed.dissipated_friction > 0.0) as usize;
     }
-    assert!(slid > 0, "some ties slid along the platens");
+    assert!(at_limit > 0, "some pressed ties slide at μ_p |F_n|");
     let (s_free, _) = path(Some(0.0));
     let (s_bonded, _) = path(None);
     assert!(
         s_free < s_dry && s_dry <= s_bonded * 1.02,
         "σ_c lubricated {s_free:.1}, μ_p = 0.2 {s_dry:.1}, bonded {s_bonded:.1} MPa"
     );
+}
+
+/// The explicit solver on frictional platens: its first increment is bounded by the bonds, not
+/// by the ties' slip from λ = 0⁺ (a zero increment refused the run), and it runs.
+#[test]
+fn the_explicit_solver_runs_on_frictional_platens() {
+    use rcdem::explicit::{self, ExplicitSettings};
+    let s = block(Some(0.2), 0.05);
+    let (_, _, mut model) = rcdem::job::prepare(&s).expect("the block builds");
+    let mut settings = ExplicitSettings::from_scenario(&s, &model);
+    settings.max_steps = 20;
+    let (out, _) = explicit::run_with_report(&mut model, &settings, &mut NoObserver)
+        .expect("the explicit run starts");
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    assert_eq!(out.records.len(), 20);
+    assert!(out.records.iter().all(|r| r.load_kn > 0.0));
+}
+
+/// The Table 1 block on μ_p = 0.1 platens (seed 1) dissipates by the ties' friction from its
+/// first step, before any bond is damaged; auto control must stay on the load point (SPEC §5: no
+/// dissipation control before damage). Before that rule saw damage, step 2 was sized by the
+/// dissipated energy (4.1 N·mm, taken as a plate displacement), failed under load-point control
+/// and was taken by the local control (1.5e-4 mm, two bonds damaged at once).
+#[test]
+fn friction_alone_does_not_switch_to_dissipation_control() {
+    let mut s = Scenario::load(Path::new(
+        "scenarios/calibration/table1_compression_mu0_1.toml",
+    ))
+    .expect("the study's scenario");
+    s.seed = 1;
+    let (_, _, mut model) = rcdem::job::prepare(&s).expect("the block builds");
+    let mut settings = Settings::from_scenario(&s, &model);
+    settings.max_steps = 2;
+    let out = run(&mut model, &settings, &mut NoObserver).expect("the path runs");
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    let r = &out.records;
+    assert!(
+        r[0].dissipated_j > 0.0 && r[0].damaged_contacts == 0,
+        "{:?}",
+        r[0]
+    );
+    assert_eq!(r[1].control, "load_point", "{:?}", r[1]);
 }

@@ -594,8 +594,9 @@ fn uniaxial_ignores_bending_fields() {
     assert_eq!(s.plate_specs().len(), 2);
 }
 
-/// `loading.platen_friction`: a Coulomb coefficient in [0, 2] of the uniaxial platens; refused
-/// on the plates of a bending test (their ties are bonded).
+/// `loading.platen_friction`: a Coulomb coefficient in [0, 2] of the compression platens;
+/// refused on the plates of a bending test (their ties are bonded) and of a tension test (its
+/// ties are pulled and carry no friction).
 #[test]
 fn platen_friction() {
     let uniaxial = || Text::base().set("[loading]", "kind", "kind = \"uniaxial_compression\"");
@@ -620,6 +621,14 @@ fn platen_friction() {
         "0.2",
     );
     assert!(msg.contains("three_point"), "{msg}");
+    let msg = assert_invalid(
+        Text::base()
+            .set("[loading]", "kind", "kind = \"uniaxial_tension\"")
+            .add("[loading]", "platen_friction = 0.2"),
+        "loading.platen_friction",
+        "0.2",
+    );
+    assert!(msg.contains("pull their ties"), "{msg}");
 }
 
 #[test]

@@ -158,7 +158,8 @@ impl Default for ExplicitSettings {
 impl ExplicitSettings {
     /// Settings of a scenario's `[solver]` table: `damping` (α), `rotational_inertia_factor`,
     /// `explicit_tolerance`, `max_cycles`, `adaptive_damping`, `max_deflection_mm`,
-    /// `min_load_fraction`, `max_steps`; everything else at its default.
+    /// `min_load_fraction`, `min_load_fraction_after_kn`, `max_steps`; everything else at its
+    /// default.
     pub fn from_scenario(s: &Scenario, _model: &Model) -> ExplicitSettings {
         let p = &s.solver;
         let damping = if p.adaptive_damping {

@@ -50,7 +50,8 @@ pub fn settle_dead_load(
 }
 
 /// Load multiplier `λ` at which some interaction first leaves its elastic range (damage, slip or
-/// yield, as the laws report it through `Model::evaluate`) along `u_base + λ u1`, by bisection;
+/// yield, as the laws report it through `Model::evaluate`; [`Model::leaves_elastic`]) along
+/// `u_base + λ u1`, by bisection;
 /// infinite when none does up to `λ = 2^200 λ_0`. The model is left evaluated at `u_base`.
 pub fn first_limit_multiplier(model: &mut Model, u_base: &[f64], u1: &[f64], lambda0: f64) -> f64 {
     let mut trial = vec![0.0; u1.len()];
@@ -60,7 +61,7 @@ pub fn first_limit_multiplier(model: &mut Model, u_base: &[f64], u1: &[f64], lam
             *t = b + lam * d;
         }
         let ev = model.evaluate(&trial, false, &mut f);
-        ev.damaging > 0 || ev.slipping > 0
+        model.leaves_elastic(&ev)
     };
     let (mut lo, mut hi) = (0.0, lambda0);
     let mut found = false;

@@ -116,7 +116,12 @@ impl Correction {
             if !(st.damaging || st.slipping || moved) {
                 continue;
             }
-            let j = i.tangent(lock);
+            let mut j = i.tangent(lock);
+            // a sliding platen tie keeps the small shear stiffness of its iteration matrix (its
+            // tangent is 0: on frictionless platens nothing would hold the block sideways)
+            if let crate::law::Law::PlatenFriction(l) = &i.law {
+                j[1][1] = j[1][1].max(crate::law::platen_friction::SLIP_MATRIX_FRACTION * l.k[1]);
+            }
             let e = i.law.elastic_stiffness();
             let mut used = Vec::new();
             let mut c = [[0.0; 3]; 3];

@@ -32,7 +32,8 @@ pub struct History {
     pub kappa_s: f64,
     /// Contact damage D ∈ [0, 1] (never decreases).
     pub damage: f64,
-    /// Friction slip δ_s^p (Mohr–Coulomb) or plastic elongation / slip (elasto-plastic), mm.
+    /// Friction slip δ_s^p (Mohr–Coulomb, platen tie) or plastic elongation / slip
+    /// (elasto-plastic), mm.
     pub slip: f64,
     /// Relative displacement at this state.
     pub rel: Rel,
@@ -60,7 +61,8 @@ impl History {
 pub struct Status {
     /// Damage grew in this response (the contact is on its softening envelope).
     pub damaging: bool,
-    /// Friction or plastic slip changed in this response.
+    /// Friction or plastic slip changed in this response (for a platen tie: a slip that did
+    /// work; one under a zero limit moves no force and is no event).
     pub slipping: bool,
     /// Normal opening positive.
     pub open: bool,

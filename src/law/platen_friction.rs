@@ -10,7 +10,10 @@
 //!   for the bonded tie — uniaxial tension needs that),
 //! * shear: `F_s = k_s (δ_s − δ_s^p)` with `|F_s| ≤ μ_p max(0, −F_n)`; the slip `δ_s^p` is
 //!   returned radially from its converged value, as the contact friction of Fig. 3 (SPEC §3.1, 6),
-//! * dissipation `μ_p |F_n| |Δδ_s^p|` booked as friction (the capacity averaged over the step).
+//! * friction work `½ (|F_s,0| + |F_s|) |Δδ_s^p|` over a step from the converged shear force
+//!   `F_s,0` (the slide's work as the solver's energy audit books the work of the step, by the
+//!   trapezoidal rule: `W − ΔE = ½ (F_s,0 + F_s) Δδ_s^p` exactly, whether the tie was sticking,
+//!   sliding or pressed at the start).
 //!
 //! `μ_p = 0` is a lubricated (frictionless) platen: the tie carries no shear at all.
 
@@ -52,9 +55,11 @@ impl PlatenFriction {
         let force = [f_n, f_s, 0.0];
         let elastic_s = rel[1] - slip;
         let stored = 0.5 * kn * rel[0] * rel[0] + 0.5 * ks * elastic_s * elastic_s;
-        // Slip under zero capacity (frictionless, or a tie in tension) moves no force and
-        // dissipates nothing: the shear is then a zero spring, not an event of the path.
-        let slipping = slip != h.slip && cap > 0.0;
+        // the friction work of the step (module documentation); a slip that moves no force
+        // (frictionless, or a tie in tension that carried no shear) dissipates nothing: the shear
+        // is then a zero spring, not an event of the path
+        let work = 0.5 * (h.force[1].abs() + f_s.abs()) * (slip - h.slip).abs();
+        let slipping = work > 0.0;
         let sliding =
             self.mu == 0.0 || slip != h.slip || (cap > 0.0 && f_s.abs() >= cap * (1.0 - 1e-9));
         let secant_s = if sliding {
@@ -64,10 +69,7 @@ impl PlatenFriction {
         };
         let new = History {
             slip,
-            // the slide's work ∫ |F_s| dδ_s^p with |F_s| at the capacity, which moves with F_n
-            // over the step: trapezoidal between the converged and the new capacity
-            dissipated_friction: h.dissipated_friction
-                + 0.5 * (self.capacity(h.force[0]) + cap) * (slip - h.slip).abs(),
+            dissipated_friction: h.dissipated_friction + work,
             ..*h
         };
         let r = Response {
@@ -109,32 +111,39 @@ mod tests {
         assert!(!r.status.slipping);
     }
 
-    /// Past the limit the shear force is μ_p |F_n|, the slip is kept on unloading and its work
-    /// is booked: W = E + D along a path at constant normal force (compressed first, then
-    /// sheared), and along the proportional path of one step from rest (the slide starts at
-    /// once; F_s = t μ_p |F_n| over t ∈ [0, 1], W_s = ½ μ_p |F_n| δ_s).
+    /// Past the limit the shear force is μ_p |F_n|, the slip is kept on unloading and reversed
+    /// past the limit; the friction work of one step balances the step's trapezoidal work
+    /// exactly (W − ΔE = ½ (F_s,0 + F_s) Δδ_s^p), and over many small steps it tends to the
+    /// path's work μ_p |F_n| δ_s^p.
     #[test]
     fn slides_at_mu_n_and_balances_energy() {
         let law = tie(0.5);
         let dn = -1e-3; // F_n = −100 N, capacity 50 N, elastic shear limit 1.25e-3 mm
-        let e_n = 0.5 * 1.0e5 * dn * dn;
         let (_, pressed) = law.respond(&History::default(), [dn, 0.0, 0.0]);
         let (r, h) = law.respond(&pressed, [dn, 5e-3, 0.0]);
         assert_relative_eq!(r.force[1], 50.0, max_relative = 1e-12);
         assert_relative_eq!(h.slip, 5e-3 - 1.25e-3, max_relative = 1e-12);
         assert!(r.status.slipping);
-        assert_relative_eq!(r.secant[1], SLIP_MATRIX_FRACTION * 4.0e4, max_relative = 1e-12);
-        let w_s = 0.5 * 50.0 * 1.25e-3 + 50.0 * 3.75e-3;
-        assert_relative_eq!(w_s, r.stored - e_n + h.dissipated_friction, max_relative = 1e-12);
-        // one proportional step from rest
-        let (r1, h1) = law.respond(&History::default(), [dn, 5e-3, 0.0]);
-        assert_relative_eq!(r1.force[1], 50.0, max_relative = 1e-12);
-        let w_s = 0.5 * 50.0 * 5e-3;
-        assert_relative_eq!(w_s, r1.stored - e_n + h1.dissipated_friction, max_relative = 1e-12);
+        assert_relative_eq!(
+            r.secant[1],
+            SLIP_MATRIX_FRACTION * 4.0e4,
+            max_relative = 1e-12
+        );
+        // one step: W = ½ (0 + 50) · 5e-3, ΔE = ½ · 50² / k_s
+        let w_step = 0.5 * 50.0 * 5e-3;
+        let de = 0.5 * 50.0 * 50.0 / 4.0e4;
+        assert_relative_eq!(w_step, de + h.dissipated_friction, max_relative = 1e-12);
+        // 1,000 steps along the same shear: the path's work ½·50·1.25e-3 + 50·3.75e-3
+        let mut hk = pressed;
+        for k in 1..=1000 {
+            hk = law.respond(&hk, [dn, 5e-3 * k as f64 / 1000.0, 0.0]).1;
+        }
+        assert_relative_eq!(hk.dissipated_friction, 50.0 * 3.75e-3, max_relative = 2e-3);
         // unloading by 1e-3 mm: elastic, the slip stays
         let (r2, h2) = law.respond(&h, [dn, 4e-3, 0.0]);
         assert_relative_eq!(r2.force[1], 50.0 - 40.0, max_relative = 1e-12);
         assert_eq!(h2.slip, h.slip);
+        assert!(!r2.status.slipping);
         // reversed past the limit: −μ_p |F_n|
         let (r3, _) = law.respond(&h, [dn, -5e-3, 0.0]);
         assert_relative_eq!(r3.force[1], -50.0, max_relative = 1e-12);

@@ -73,6 +73,20 @@ pub struct Evaluation {
 }
 
 impl Model {
+    /// Whether the last evaluation, with totals `ev`, left the elastic range in a way that
+    /// bounds a path's first step: some damage grew, or an interaction slipped or yielded — but
+    /// not a frictional platen tie, whose limit `μ_p |F_n|` grows with the load as its shear
+    /// does (along a proportional path from rest it slips from λ = 0⁺ or never; counted, the
+    /// first step would have size 0).
+    pub fn leaves_elastic(&self, ev: &Evaluation) -> bool {
+        ev.damaging > 0
+            || (ev.slipping > 0
+                && self.interactions.iter().any(|i| {
+                    i.response.status.slipping
+                        && !matches!(i.law, crate::law::Law::PlatenFriction(_))
+                }))
+    }
+
     /// Evaluate every interaction at `u` (over the equations) from the converged history, with
     /// the step's damage lock when `lock`; writes the internal force vector into `f_int`.
     ///

@@ -156,7 +156,7 @@ pub struct Loading {
     /// four_point: distance between the two loading plates.
     #[serde(default)]
     pub load_spacing_mm: Option<f64>,
-    /// uniaxial tests: Coulomb friction coefficient μ_p of the platens on the block
+    /// uniaxial_compression: Coulomb friction coefficient μ_p of the platens on the block
     /// (`law::PlatenFriction`; 0 = lubricated platens). Absent: ties bonded in shear (SPEC §3.4).
     #[serde(default)]
     pub platen_friction: Option<f64>,

@@ -37,8 +37,8 @@ pub const MIN_AGGREGATE_TO_FILLER: f64 = 0.5;
 pub const MAX_MODULUS_GPA: f64 = 1000.0;
 
 /// Largest platen friction coefficient accepted [decided]: steel platens on concrete have
-/// μ ≈ 0.1–0.6 and a rough platen stays below 1; far above it the tie sticks at any load, which
-/// the bonded tie (the field left out) already is.
+/// μ ≈ 0.1–0.6 and a rough platen stays below 1; far above it a compressed tie sticks at any
+/// load, which the bonded tie (the field left out) already is.
 pub const MAX_PLATEN_FRICTION: f64 = 2.0;
 
 /// Thinnest bar accepted (mm) [decided]: thinner than any reinforcing wire; below it the bar's
@@ -639,9 +639,9 @@ fn loading(c: &Checker, l: &Loading, s: &Specimen) -> Check {
                     "loading.platen_friction",
                     toml_number(mu),
                     format!(
-                        "platen friction applies to the platens of uniaxial_tension and \
-                         uniaxial_compression, not to the plates of loading.kind = \"{}\" (their \
-                         ties are bonded, SPEC §3.4); remove the field",
+                        "platen friction applies to the platens of uniaxial_compression, not to \
+                         the plates of loading.kind = \"{}\" (their ties are bonded, SPEC §3.4); \
+                         remove the field",
                         l.kind.as_str()
                     ),
                 ));
@@ -659,6 +659,15 @@ fn loading(c: &Checker, l: &Loading, s: &Specimen) -> Check {
                 if let Some(v) = v {
                     c.finite(field, v)?;
                 }
+            }
+            if let (Some(mu), LoadingKind::UniaxialTension) = (l.platen_friction, l.kind) {
+                return Err(c.invalid(
+                    "loading.platen_friction",
+                    toml_number(mu),
+                    "platen friction applies to uniaxial_compression: the platens of a tension \
+                     test pull their ties, which then carry no friction whatever μ_p; remove the \
+                     field (the ties stay bonded)",
+                ));
             }
             if let Some(mu) = l.platen_friction {
                 c.number(
@@ -714,7 +723,7 @@ fn solver(c: &Checker, scenario: &Scenario) -> Check {
         "solver.min_load_fraction_after_kn",
         p.min_load_fraction_after_kn,
         Range::new(Included(0.0), Unbounded),
-        "a load in kN (0: the load-drop stop is armed from the first step)",
+        "a load in kN; 0 arms the load-drop stop from the first step",
     )?;
     c.count("solver.max_steps", p.max_steps as u64, 1)?;
     c.count("solver.max_iterations", p.max_iterations as u64, 1)?;

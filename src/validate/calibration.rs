@@ -285,7 +285,7 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
         }
         .with_detail(d)
         .with_commands(commands.clone());
-        why.extend(why_strength(&c, rows, runs, test));
+        why.extend(why_strength(&c, rows, runs, test, table));
         out.push(c);
         if test == BlockTest::Compression {
             let f: Vec<(u64, Result<f64, String>)> = runs
@@ -394,6 +394,7 @@ fn why_strength(
     rows: &[super::reference::MacroProperty],
     runs: &[&SeedRun],
     test: BlockTest,
+    table: Table,
 ) -> Option<Why> {
     match &c.verdict {
         super::check::Verdict::NoData(reason) => Some(Why::new(
@@ -441,11 +442,11 @@ fn why_strength(
                     eps_ref,
                     nonlinear,
                     standing_after_first_failure(runs, s_ref),
-                    if test == BlockTest::Compression {
+                    if test == BlockTest::Compression && table == Table::One {
                         " The platens are tied to the block in shear (SPEC §3.4): they hold its ends \
-                         against lateral expansion as glued platens would, so that the free sides \
-                         spall while the core stays whole; the rows on platens with Coulomb friction \
-                         μ_p measure how much of σ_c that end restraint decides."
+                         against lateral expansion as glued platens would; the rows on platens with \
+                         Coulomb friction μ_p below measure how much of σ_c that end restraint \
+                         decides, seed by seed."
                     } else {
                         ""
                     }

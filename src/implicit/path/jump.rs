@@ -562,7 +562,7 @@ fn trace_stage(step: usize, stage: &str, r: &crate::explicit::relax::Relaxed) {
 /// Under `RCDEM_TRACE`, after a stage that did not converge: the five particles or bar
 /// segments with the largest unbalanced force (free equations; the plates' rows hold the
 /// loading's reaction), with their kind, centre, speed and how many of their interactions are
-/// not fully damaged — where a relaxation that stalls is held up.
+/// not broken — where a relaxation that stalls is held up.
 fn trace_worst_bodies(
     step: usize,
     model: &crate::model::Model,
@@ -590,7 +590,7 @@ fn trace_worst_bodies(
     for i in &model.interactions {
         for b in [i.a, i.b] {
             total[b] += 1;
-            carrying[b] += (i.committed.damage < 1.0) as usize;
+            carrying[b] += (i.committed.damage < 0.999) as usize;
         }
     }
     for &(f, b) in rows.iter().take(5) {
@@ -608,7 +608,7 @@ fn trace_worst_bodies(
             0.0
         };
         eprintln!(
-            "jump {step}:   body {b} ({}, size {:.2} mm) at ({:.1}, {:.1}) mm: |F| {f:.3e} N, |M| {m:.3e} N·mm, speed {speed:.3e}, {} of {} interactions not fully damaged",
+            "jump {step}:   body {b} ({}, radius or half-length {:.2} mm) at ({:.1}, {:.1}) mm: |F| {f:.3e} N, |M| {m:.3e} N·mm, speed {speed:.3e}, {} of {} interactions not broken (D < 0.999)",
             body.kind.name(),
             body.size,
             body.x[0],

@@ -438,11 +438,8 @@ struct Audit {
 }
 
 /// Load per unit `f̂` at which the first interaction starts to damage, slip or yield along
-/// `u_base + λ u1` (the linear response `u1` to `f̂`), by bisection on λ; ∞ if none does.
-///
-/// The slip of a frictional platen tie does not count: its Coulomb limit `μ_p |F_n|` grows with
-/// the load as its shear does, so along a proportional path a tie slips from λ = 0⁺ or never —
-/// it bounds no first step (counted, the bound would be 0).
+/// `u_base + λ u1` (the linear response `u1` to `f̂`), by bisection on λ; ∞ if none does
+/// ([`Model::leaves_elastic`]: the slip of a frictional platen tie does not count).
 fn first_damage_load(st: &mut State, u_base: &[f64], u1: &[f64]) -> f64 {
     let mut trial = vec![0.0; u1.len()];
     let mut leaves_elastic = |st: &mut State, lam: f64| {
@@ -450,11 +447,7 @@ fn first_damage_load(st: &mut State, u_base: &[f64], u1: &[f64]) -> f64 {
             *t = b + lam * d;
         }
         let ev = st.evaluate(&trial, false);
-        ev.damaging > 0
-            || (ev.slipping > 0
-                && st.model.interactions.iter().any(|i| {
-                    i.response.status.slipping && !matches!(i.law, Law::PlatenFriction(_))
-                }))
+        st.model.leaves_elastic(&ev)
     };
     let (mut lo, mut hi) = (0.0, st.f_scale.max(1e-9));
     let mut found = false;
@@ -962,7 +955,19 @@ pub fn run(
                     if hysteresis && st.lam < lam0 {
                         hysteresis = false;
                     }
-                    if !hysteresis && d_step > 1e-6 * w_ext.max(f64::MIN_POSITIVE) && d_step > 0.0 {
+                    // the step dissipated, and some contact is damaged: dissipation control
+                    // cannot start before damage exists (SPEC §5; the friction of sliding
+                    // platen ties dissipates from the first step)
+                    let damaged_after = st
+                        .model
+                        .interactions
+                        .iter()
+                        .any(|i| i.committed.damage > 0.0);
+                    if !hysteresis
+                        && damaged_after
+                        && d_step > 1e-6 * w_ext.max(f64::MIN_POSITIVE)
+                        && d_step > 0.0
+                    {
                         current = ControlKind::Dissipation;
                         dtau = d_step;
                         rising = 0;

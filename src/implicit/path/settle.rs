@@ -4,7 +4,7 @@
 //!
 //! `M` is assembled from the stiffnesses the explicit masses are made of
 //! ([`mass_stiffness`]: every bond's secant but at least a tenth of its elastic value, the elastic
-//! value of an elasto-plastic law) and refactored every [`REFACTOR_CYCLES`] cycles or when the
+//! value of a plastic law, [`crate::law::Law::is_plastic`]) and refactored every [`REFACTOR_CYCLES`] cycles or when the
 //! residual grows three cycles running. With the diagonal masses of Eq. 8 the slowest mode of a
 //! cracked beam takes thousands of cycles (tens of thousands with the stiff bond K = 5); with
 //! `M` every mode that kept its stiffness relaxes within a cycle and only the contacts that
@@ -47,7 +47,7 @@ const EXTENSION: usize = 4;
 impl State<'_> {
     /// Factor the mass of the relaxation: the stiffnesses of the explicit masses (Eq. 8 and
     /// [`mass_stiffness`]: the secant, at least a tenth of the elastic value; the elastic value
-    /// of an elasto-plastic law, which unloads with it), and `K₀⁻¹ f̂` into `du_i`.
+    /// of a plastic law, which unloads with it), and `K₀⁻¹ f̂` into `du_i`.
     fn factor_mass(&mut self) -> Result<(), crate::error::SolverError> {
         let t = Instant::now();
         let floor = MassScaling::default().stiffness_floor;
