@@ -285,3 +285,33 @@ fn mohr_coulomb_patch_under_dead_compression_peaks_at_c0_plus_mu_n() {
         assert_eq!(m.interactions[0].committed.damage, 1.0);
     }
 }
+
+/// `min_load_fraction_after` in the explicit solver: armed below the chain's peak (0.99 T0)
+/// the run stops at half the peak; armed above it, it goes on to its deflection stop (the
+/// displacement of the exact softening branch at 0.3 T0).
+#[test]
+fn the_load_drop_stop_waits_for_its_arming_load() {
+    let n = 5;
+    let stop = |after: f64| {
+        let mut m = chain(n, n / 2, None);
+        let s = ExplicitSettings {
+            min_load_fraction: 0.5,
+            min_load_fraction_after: after,
+            max_deflection: chain_exact(n, 0.3 * T0),
+            ..Default::default()
+        };
+        let (out, _) = explicit::run_with_report(&mut m, &s, &mut NoObserver).unwrap();
+        assert!(out.failure.is_none(), "{:?}", out.failure);
+        assert!(out.completed, "{}", out.stop_reason);
+        (
+            out.stop_reason,
+            out.records.last().expect("steps").load_kn * 1e3,
+        )
+    };
+    let (reason, last) = stop(0.9 * T0);
+    assert!(reason.starts_with("load fell below 0.5"), "{reason}");
+    assert!(last < 0.5 * 0.99 * T0, "armed: ended at {last} N");
+    let (reason, last) = stop(1.1 * T0);
+    assert!(reason.starts_with("deflection reached"), "{reason}");
+    assert!(last < 0.35 * T0, "not armed: ended at {last} N");
+}
