@@ -249,6 +249,8 @@ impl State<'_> {
             },
         ];
         let mut r = relax::Relaxed::default();
+        // where the standing relaxation is held up: the body with the largest unbalanced force
+        let mut held = String::new();
         for (k, m) in masses.iter().enumerate() {
             if k > 0 {
                 start.restore(self);
@@ -288,6 +290,7 @@ impl State<'_> {
             };
             trace_stage(step, "adaptive damping", &r);
             trace_worst_bodies(step, self.model, &dy, &r);
+            held = held_up_at(self.model, &dy);
             if !r.diverged {
                 break;
             }
@@ -300,19 +303,21 @@ impl State<'_> {
                 sign: crate::explicit::DampingSign::Trial,
             };
             // where the adaptive damping ended: the histories it committed, the state, the ratio
-            let adaptive = (Start::take(self), dy.u.clone(), r);
+            let adaptive = (Start::take(self), dy.u.clone(), r, held.clone());
             r = match self.relax_stage(step, &mut dy, &local, &loading, &stop, r.cycles) {
                 Stage::Completed(done) => return Ok(done),
                 Stage::Relaxed(r) => r,
             };
             trace_stage(step, "local damping", &r);
             trace_worst_bodies(step, self.model, &dy, &r);
+            held = held_up_at(self.model, &dy);
             if !r.converged && (r.diverged || r.ratio > adaptive.2.ratio) {
                 // the local damping ended further from equilibrium than the adaptive damping
                 // (Bažant–Kazemi d = 40.64 mm seed 2 at its running maximum: 5.9e-3 after the
                 // adaptive damping, 2.1e-2 after the local damping, and the run ended there): the
                 // relaxation goes on from where the adaptive damping ended, its sub-commits undone
-                let (histories, u, ended) = adaptive;
+                let (histories, u, ended, held_then) = adaptive;
+                held = held_then;
                 self.timings.local_reverts += 1;
                 histories.restore_histories(self);
                 dy.u.copy_from_slice(&u);
@@ -342,7 +347,7 @@ impl State<'_> {
         let near = r.converged || r.ratio <= limits.near_miss * limits.tolerance;
         if !near && !last_resort {
             return Err(format!(
-                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles",
+                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles ({held})",
                 r.ratio, r.cycles
             ));
         }
@@ -360,8 +365,8 @@ impl State<'_> {
                 Ok((r.cycles + c.iterations, c.residual))
             }
             Err(e) if !near => Err(format!(
-                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles, \
-                 and its static completion failed: {}",
+                "the relaxation ended at an unbalanced-force ratio {:.2e} after {} cycles \
+                 ({held}), and its static completion failed: {}",
                 r.ratio,
                 r.cycles,
                 e.describe()
@@ -559,10 +564,47 @@ fn trace_stage(step: usize, stage: &str, r: &crate::explicit::relax::Relaxed) {
     }
 }
 
+/// Size of the unbalanced force `|f_ext − f_int|` on every particle and bar segment (their free
+/// translational equations; the plates' rows hold the loading's reaction), largest first.
+fn unbalanced_by_body(
+    model: &crate::model::Model,
+    dy: &crate::explicit::Dynamics,
+) -> Vec<(f64, usize)> {
+    let mut rows: Vec<(f64, usize)> = (0..model.particles + model.segments)
+        .map(|b| {
+            let f2: f64 = model.dofs.eq[b][..2]
+                .iter()
+                .filter(|&&e| e != crate::model::FIXED)
+                .map(|&e| (dy.f_ext[e] - dy.f_int[e]).powi(2))
+                .sum();
+            (f2.sqrt(), b)
+        })
+        .collect();
+    rows.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    rows
+}
+
+/// Where a relaxation that did not settle is held up, for its error message: the body with the
+/// largest unbalanced force, its kind and centre (AE10 with K = 5, seed 2, step 1,377: bar
+/// segments, 140–220 N each, where the chain did not settle).
+fn held_up_at(model: &crate::model::Model, dy: &crate::explicit::Dynamics) -> String {
+    match unbalanced_by_body(model, dy).first() {
+        Some(&(f, b)) => {
+            let body = &model.bodies[b];
+            format!(
+                "largest unbalanced force {f:.3e} N on {} body {b} at ({:.1}, {:.1}) mm",
+                body.kind.name(),
+                body.x[0],
+                body.x[1]
+            )
+        }
+        None => "no free body".to_string(),
+    }
+}
+
 /// Under `RCDEM_TRACE`, after a stage that did not converge: the five particles or bar
-/// segments with the largest unbalanced force (free equations; the plates' rows hold the
-/// loading's reaction), with their kind, centre, speed and how many of their interactions are
-/// not broken — where a relaxation that stalls is held up.
+/// segments with the largest unbalanced force, with their kind, centre, speed and how many of
+/// their interactions are not broken — where a relaxation that stalls is held up.
 fn trace_worst_bodies(
     step: usize,
     model: &crate::model::Model,
@@ -574,17 +616,7 @@ fn trace_worst_bodies(
     }
     let eq_of = |b: usize| model.dofs.eq[b];
     let free = |e: usize| e != crate::model::FIXED;
-    let mut rows: Vec<(f64, usize)> = (0..model.particles + model.segments)
-        .map(|b| {
-            let f2: f64 = eq_of(b)[..2]
-                .iter()
-                .filter(|&&e| free(e))
-                .map(|&e| (dy.f_ext[e] - dy.f_int[e]).powi(2))
-                .sum();
-            (f2.sqrt(), b)
-        })
-        .collect();
-    rows.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let rows = unbalanced_by_body(model, dy);
     let mut carrying = vec![0usize; model.bodies.len()];
     let mut total = vec![0usize; model.bodies.len()];
     for i in &model.interactions {
@@ -616,5 +648,64 @@ fn trace_worst_bodies(
             carrying[b],
             total[b]
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::explicit::Dynamics;
+    use crate::model::{BodyKind, FIXED};
+    use crate::scenario::{Reinforcement, Scenario};
+
+    /// The small notched beam with one bar: the message names the bar segment that carries the
+    /// largest unbalanced force, its kind, centre and the force; the plates' rows do not count.
+    #[test]
+    fn the_message_names_the_body_that_holds_up_a_relaxation() {
+        let mut s = Scenario::load(std::path::Path::new("tests/data/notched_beam_small.toml"))
+            .expect("test scenario");
+        s.specimen.notch_depth_mm = 0.0;
+        s.reinforcement = vec![Reinforcement {
+            y_mm: 5.0,
+            x_start_mm: 5.0,
+            x_end_mm: 215.0,
+            bars: 1,
+            diameter_mm: 6.0,
+            e_gpa: 200.0,
+            yield_mpa: 500.0,
+            segment_length_mm: 5.0,
+            bond_stiffness_factor: 5.0,
+            fck_mpa: 40.0,
+        }];
+        let (_, _, model) = crate::job::prepare(&s).expect("model");
+        let mut dy = Dynamics::new(&model, &[]);
+        let eq = |b: usize| model.dofs.eq[b];
+        // a particle with 30 N, a bar segment with (120, −160) N: 200 N
+        let particle = (0..model.particles)
+            .find(|&b| eq(b)[0] != FIXED && eq(b)[1] != FIXED)
+            .expect("a free particle");
+        let segment = (model.particles..model.particles + model.segments)
+            .find(|&b| eq(b)[0] != FIXED && eq(b)[1] != FIXED)
+            .expect("a free bar segment");
+        assert_eq!(model.bodies[segment].kind, BodyKind::BarSegment);
+        dy.f_ext[eq(particle)[0]] = 30.0;
+        dy.f_ext[eq(segment)[0]] = 120.0;
+        dy.f_int[eq(segment)[1]] = 160.0;
+        // a plate row, larger still, is the loading's reaction: not counted
+        let plate = model.particles + model.segments;
+        if let Some(&e) = eq(plate).iter().find(|&&e| e != FIXED) {
+            dy.f_ext[e] = 1e6;
+        }
+        let x = model.bodies[segment].x;
+        let held = held_up_at(&model, &dy);
+        assert_eq!(
+            held,
+            format!(
+                "largest unbalanced force 2.000e2 N on bar body {segment} at ({:.1}, {:.1}) mm",
+                x[0], x[1]
+            )
+        );
+        let rows = unbalanced_by_body(&model, &dy);
+        assert_eq!(rows[1], (30.0, particle), "the particle comes second");
     }
 }
