@@ -290,7 +290,9 @@ impl State<'_> {
             };
             trace_stage(step, "adaptive damping", &r);
             trace_worst_bodies(step, self.model, &dy, &r);
-            held = held_up_at(self.model, &dy);
+            if !r.converged {
+                held = held_up_at(self.model, &dy);
+            }
             if !r.diverged {
                 break;
             }
@@ -310,7 +312,9 @@ impl State<'_> {
             };
             trace_stage(step, "local damping", &r);
             trace_worst_bodies(step, self.model, &dy, &r);
-            held = held_up_at(self.model, &dy);
+            if !r.converged {
+                held = held_up_at(self.model, &dy);
+            }
             if !r.converged && (r.diverged || r.ratio > adaptive.2.ratio) {
                 // the local damping ended further from equilibrium than the adaptive damping
                 // (Bažant–Kazemi d = 40.64 mm seed 2 at its running maximum: 5.9e-3 after the
@@ -564,6 +568,16 @@ fn trace_stage(step: usize, stage: &str, r: &crate::explicit::relax::Relaxed) {
     }
 }
 
+/// `|f_ext − f_int|` over the free translational equations of body `b`.
+fn unbalanced_force(model: &crate::model::Model, dy: &crate::explicit::Dynamics, b: usize) -> f64 {
+    model.dofs.eq[b][..2]
+        .iter()
+        .filter(|&&e| e != crate::model::FIXED)
+        .map(|&e| (dy.f_ext[e] - dy.f_int[e]).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
 /// Size of the unbalanced force `|f_ext − f_int|` on every particle and bar segment (their free
 /// translational equations; the plates' rows hold the loading's reaction), largest first.
 fn unbalanced_by_body(
@@ -571,14 +585,7 @@ fn unbalanced_by_body(
     dy: &crate::explicit::Dynamics,
 ) -> Vec<(f64, usize)> {
     let mut rows: Vec<(f64, usize)> = (0..model.particles + model.segments)
-        .map(|b| {
-            let f2: f64 = model.dofs.eq[b][..2]
-                .iter()
-                .filter(|&&e| e != crate::model::FIXED)
-                .map(|&e| (dy.f_ext[e] - dy.f_int[e]).powi(2))
-                .sum();
-            (f2.sqrt(), b)
-        })
+        .map(|b| (unbalanced_force(model, dy, b), b))
         .collect();
     rows.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
     rows
@@ -588,7 +595,10 @@ fn unbalanced_by_body(
 /// largest unbalanced force, its kind and centre (AE10 with K = 5, seed 2, step 1,377: bar
 /// segments, 140–220 N each, where the chain did not settle).
 fn held_up_at(model: &crate::model::Model, dy: &crate::explicit::Dynamics) -> String {
-    match unbalanced_by_body(model, dy).first() {
+    let worst = (0..model.particles + model.segments)
+        .map(|b| (unbalanced_force(model, dy, b), b))
+        .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
+    match worst.as_ref() {
         Some(&(f, b)) => {
             let body = &model.bodies[b];
             format!(
