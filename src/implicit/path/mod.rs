@@ -748,113 +748,62 @@ pub fn run(
             Some(a) => a,
             None => {
                 let mut taken = None;
-                if auto && settings.snap_through {
-                    // every control failed: the structure snaps through under all of them. Push
-                    // the loading plate and relax dynamically to the next equilibrium (SPEC §5:
-                    // "fail or jump"); the energy the damping takes is booked separately.
-                    let push = positive(last_incr[0], 0.0)
-                        .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
-                    let peak = st.peak;
-                    let t_jump = Instant::now();
-                    let jump = st.snap_through(step, push, peak);
-                    st.timings.jumps += t_jump.elapsed().as_secs_f64();
-                    match jump {
-                        Ok((cycles, ratio)) => {
-                            jumped = true;
-                            if std::env::var_os("RCDEM_TRACE").is_some() {
-                                eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
-                            }
-                            taken = Some((
-                                Converged {
-                                    iterations: cycles,
-                                    residual: ratio,
-                                    // a relaxed state that stands above the jump's tolerance
-                                    loose: ratio > settings.jump.tolerance,
-                                },
-                                ControlKind::LoadPoint,
-                                push,
-                            ));
+                // what the retry with the resting plateaus elastic tried (pass 1)
+                let mut again = String::new();
+                for pass in 0..2 {
+                    if pass == 1 {
+                        if taken.is_some()
+                            || !settings.plateau_retry
+                            || st.plateau_unloads
+                            || !st.model.has_plastic_bars()
+                        {
+                            break;
                         }
-                        Err(reason) => {
-                            st.restart_from(&u0, lam0);
-                            if crate::interrupt::requested() {
-                                // the user stopped the run during the jump: it ends at the last
-                                // converged step, not as a failure
-                                stop_reason = crate::interrupt::STOP_REASON.to_string();
+                        // nothing took the step with the plateau stiffness in the matrix: the
+                        // step once more, every control, the jump and the last resort, with the
+                        // resting plateaus elastic, and so on for the rest of the run (AE10 with
+                        // K = 5, seed 2 at a700a75, step 1,377: every control failed at a
+                        // residual floor of 2.7e-3 F_ref, the jump's static completion blew up
+                        // from 1.95e-2 to 0.72)
+                        st.plateau_unloads = true;
+                        st.timings.plateau_unloads_from = step;
+                        st.restart_from(&u0, lam0);
+                        st.factored_at = None;
+                        match st.climb(&start, &ladder, &mut again) {
+                            Ok(a) => taken = a,
+                            Err(e) => {
+                                failure = Some(e);
                                 break 'steps;
                             }
-                            st.timings.failed_jumps += 1;
-                            why = format!("{why}; dynamic jump failed: {reason}");
                         }
                     }
-                }
-                if taken.is_none() && !resorted_first {
-                    match st.last_resort(&start, &ladder, &mut why) {
-                        Ok(a) => {
-                            by_last_resort = a.is_some();
-                            taken = a;
-                        }
-                        Err(e) => {
-                            failure = Some(e);
-                            break 'steps;
-                        }
-                    }
-                }
-                if taken.is_none()
-                    && settings.plateau_retry
-                    && !st.plateau_unloads
-                    && st.model.has_plastic_bars()
-                {
-                    // nothing took the step with the plateau stiffness in the matrix: the step
-                    // once more, every control, the jump and the last resort, with the resting
-                    // plateaus elastic, and so on for the rest of the run (AE10 with K = 5, seed
-                    // 2 at a700a75, step 1,377: every control failed at a residual floor of
-                    // 2.7e-3 F_ref, the jump's static completion blew up from 1.95e-2 to 0.72)
-                    st.plateau_unloads = true;
-                    st.timings.plateau_unloads_from = step;
-                    st.restart_from(&u0, lam0);
-                    st.factored_at = None;
-                    let mut again = String::new();
-                    match st.climb(&start, &ladder, &mut again) {
-                        Ok(a) => taken = a,
-                        Err(e) => {
-                            failure = Some(e);
-                            break 'steps;
-                        }
-                    }
+                    let reasons = if pass == 0 { &mut why } else { &mut again };
                     if taken.is_none() && auto && settings.snap_through {
+                        // every control failed: the structure snaps through under all of them.
+                        // Push the loading plate and relax dynamically to the next equilibrium
+                        // (SPEC §5: "fail or jump"); the energy the damping takes is booked
+                        // separately.
                         let push = positive(last_incr[0], 0.0)
                             .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
-                        let peak = st.peak;
-                        let t_jump = Instant::now();
-                        let jump = st.snap_through(step, push, peak);
-                        st.timings.jumps += t_jump.elapsed().as_secs_f64();
-                        match jump {
-                            Ok((cycles, ratio)) => {
+                        match st.jump_step(step, push, &u0, lam0) {
+                            Ok(a) => {
                                 jumped = true;
-                                taken = Some((
-                                    Converged {
-                                        iterations: cycles,
-                                        residual: ratio,
-                                        loose: ratio > settings.jump.tolerance,
-                                    },
-                                    ControlKind::LoadPoint,
-                                    push,
-                                ));
+                                taken = Some(a);
                             }
                             Err(reason) => {
-                                st.restart_from(&u0, lam0);
                                 if crate::interrupt::requested() {
+                                    // the user stopped the run during the jump: it ends at the
+                                    // last converged step, not as a failure
                                     stop_reason = crate::interrupt::STOP_REASON.to_string();
                                     break 'steps;
                                 }
                                 st.timings.failed_jumps += 1;
-                                again = format!("{again}; dynamic jump failed: {reason}");
+                                *reasons = format!("{reasons}; dynamic jump failed: {reason}");
                             }
                         }
                     }
-                    if taken.is_none() {
-                        match st.last_resort(&start, &ladder, &mut again) {
+                    if taken.is_none() && (pass == 1 || !resorted_first) {
+                        match st.last_resort(&start, &ladder, reasons) {
                             Ok(a) => {
                                 by_last_resort = a.is_some();
                                 taken = a;
@@ -865,12 +814,13 @@ pub fn run(
                             }
                         }
                     }
-                    if taken.is_none() {
-                        why = format!(
-                            "{why}; again with the resting plateaus of bar joints and bond \
-                             interfaces elastic in the matrix: {again}"
-                        );
-                    }
+                }
+                if taken.is_none() && st.plateau_unloads && st.timings.plateau_unloads_from == step
+                {
+                    why = format!(
+                        "{why}; again with the resting plateaus of bar joints and bond interfaces \
+                         elastic in the matrix: {again}"
+                    );
                 }
                 match taken {
                     Some(a) => a,
