@@ -247,7 +247,6 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         stood_relaxed: outcome.timings.stood_relaxed,
         last_resort_steps: outcome.timings.last_resort_steps,
         failed_jumps: outcome.timings.failed_jumps,
-        plateau_unloads_from: outcome.timings.plateau_unloads_from,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

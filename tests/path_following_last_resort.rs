@@ -10,7 +10,7 @@ mod common;
 
 use rcdem::implicit::path::{JumpLimits, NoObserver};
 use rcdem::implicit::{run, Outcome, Settings};
-use rcdem::scenario::{Reinforcement, Scenario};
+use rcdem::scenario::Scenario;
 use std::path::Path;
 
 fn solve(last_resort: bool) -> Outcome {
@@ -37,10 +37,6 @@ fn a_step_no_control_takes_goes_on_as_a_loose_last_resort_on_the_same_path() {
         "the run without the last resort did not fail: the branch under test was not reached"
     );
     let ended = without.records.len();
-    assert_eq!(
-        without.timings.plateau_unloads_from, 0,
-        "a beam without bars has no plateau to retry with"
-    );
     let with = solve(true);
     assert!(with.failure.is_none(), "{:?}", with.failure);
     assert!(with.timings.last_resort_steps >= 1);
@@ -108,65 +104,4 @@ fn a_failed_jump_is_followed_by_the_last_resort() {
     }
     assert_eq!(with.records[ended].loose, 1);
     common::assert_energy_with_jumps(&with.records);
-}
-
-/// The retry of a step that nothing took with the resting plateaus of the bar joints and bond
-/// interfaces elastic in the matrix (`Settings::plateau_retry`): the small beam with a bar
-/// (f_y = 100 MPa, K = 0.001), six iterations per attempt, no jump and no last resort, fails at
-/// a cracking step whatever the matrix (no joint has yielded there, so both matrices are the
-/// same); with the retry that step is tried once more (`plateau_unloads_from`), the failure says
-/// so, and the path before it is the same bit for bit as without the retry.
-#[test]
-fn a_step_nothing_took_is_retried_with_resting_plateaus_elastic_on_the_same_path() {
-    let solve_bar = |retry: bool| {
-        let mut s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
-        s.specimen.notch_depth_mm = 0.0;
-        s.reinforcement = vec![Reinforcement {
-            y_mm: 5.0,
-            x_start_mm: 5.0,
-            x_end_mm: 215.0,
-            bars: 1,
-            diameter_mm: 6.0,
-            e_gpa: 200.0,
-            yield_mpa: 100.0,
-            segment_length_mm: 5.0,
-            bond_stiffness_factor: 0.001,
-            fck_mpa: 40.0,
-        }];
-        let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
-        let mut settings = Settings::from_scenario(&s, &model);
-        settings.max_iterations = 6;
-        settings.max_steps = 400;
-        settings.snap_through = false;
-        settings.last_resort = false;
-        settings.plateau_retry = retry;
-        run(&mut model, &settings, &mut NoObserver).unwrap()
-    };
-    let without = solve_bar(false);
-    let failed =
-        without.failure.as_ref().map(|e| e.to_string()).expect(
-            "the run without the retry did not fail: the branch under test was not reached",
-        );
-    assert_eq!(without.timings.plateau_unloads_from, 0);
-    let ended = without.records.len();
-    let with = solve_bar(true);
-    assert_eq!(with.timings.plateau_unloads_from, ended + 1);
-    let message = with
-        .failure
-        .as_ref()
-        .map(|e| e.to_string())
-        .expect("the same matrices fail the same step");
-    assert!(
-        message.contains("again with the resting plateaus"),
-        "{message}"
-    );
-    assert!(
-        !failed.contains("again with the resting plateaus"),
-        "{failed}"
-    );
-    assert_eq!(with.records.len(), ended);
-    for (a, b) in without.records.iter().zip(&with.records) {
-        assert_eq!(a.load_kn.to_bits(), b.load_kn.to_bits(), "step {}", a.step);
-        assert_eq!(a.deflection_mm.to_bits(), b.deflection_mm.to_bits());
-    }
 }

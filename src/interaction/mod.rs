@@ -249,23 +249,6 @@ impl Interaction {
         ]
     }
 
-    /// [`Interaction::matrix_stiffness`], but a bar joint or bond interface that sits on its
-    /// plateau without flowing in the trial state (at the start of a step, or held there by
-    /// the iterate) enters with its elastic `k_a`, the stiffness it unloads with; one that flows
-    /// keeps the small plateau stiffness of the law ([`crate::law::elastoplastic`]).
-    ///
-    /// With the plateau stiffness `10⁻³ k_a` a resting element that the iterate asks to unload
-    /// moves a thousand times too far, through the elastic range: the secant iteration then
-    /// swings it between the two branches (the matrix of the run's last resort,
-    /// [`crate::implicit::path`]).
-    pub fn resting_plateau_stiffness(&self, floor: f64) -> [f64; 3] {
-        let mut k = self.matrix_stiffness(floor);
-        if matches!(self.law, Law::ElastoPlastic(_)) && !self.response.status.slipping {
-            k[0] = k[0].max(self.law.elastic_stiffness()[0]);
-        }
-        k
-    }
-
     /// Consistent tangent `J = ∂F/∂δ` (3 × 3, `J[i][j] = ∂F_i/∂δ_j`) of the law at the trial
     /// relative displacement, from the converged history with the same lock and hold as
     /// [`Interaction::evaluate`]: one-sided differences in the direction the component moved
@@ -402,55 +385,5 @@ mod flicker_tests {
         bond.rollback();
         bond.evaluate(&at(down), false, true);
         assert_eq!(bond.trial.damage, d0, "a rollback ends the hold");
-    }
-}
-
-#[cfg(test)]
-mod plateau_tests {
-    use super::*;
-    use crate::law::elastoplastic::PLATEAU_MATRIX_FRACTION;
-    use crate::law::ElastoPlastic;
-
-    /// A steel joint pulled onto its plateau and committed there: in the trial state of the next
-    /// step (not flowing) the plateau matrix has `10⁻³ k_a`, the resting-plateau matrix `k_a`;
-    /// while it flows both have `10⁻³ k_a`; unloaded into its elastic range both have `k_a`; the
-    /// transverse and rotational stiffnesses are never changed; a particle bond is left as it is.
-    #[test]
-    fn a_resting_plateau_takes_the_elastic_stiffness_a_flowing_one_keeps_the_plateau() {
-        let axis = [1.0, 0.0];
-        let j = bar_bar::Joint::new(axis, 2.5, axis, 2.5);
-        let k = j.stiffness(200_000.0, 100.0, 800.0);
-        let f_max = 1000.0;
-        let law = Law::ElastoPlastic(ElastoPlastic { k, f_max });
-        let mut joint = Interaction::new(Kind::BarBar, 0, 1, j.kinematics(), law);
-        let at = |dx: f64| [0.0, 0.0, 0.0, dx, 0.0, 0.0];
-        let yield_dx = f_max / k[0];
-        let plateau = PLATEAU_MATRIX_FRACTION * k[0];
-        // flowing from the virgin state to 3 δ_y
-        joint.evaluate(&at(3.0 * yield_dx), false, false);
-        assert!(joint.response.status.slipping);
-        assert_eq!(joint.matrix_stiffness(1e-6)[0], plateau);
-        assert_eq!(joint.resting_plateau_stiffness(1e-6)[0], plateau);
-        joint.commit();
-        // the next step starts where the last ended: at rest on the plateau
-        joint.evaluate(&at(3.0 * yield_dx), false, false);
-        assert!(!joint.response.status.slipping);
-        assert_eq!(joint.matrix_stiffness(1e-6)[0], plateau);
-        let rest = joint.resting_plateau_stiffness(1e-6);
-        assert_eq!(rest, k, "at rest: the elastic stiffnesses");
-        // further flow
-        joint.evaluate(&at(4.0 * yield_dx), false, false);
-        assert_eq!(joint.resting_plateau_stiffness(1e-6)[0], plateau);
-        // unloaded by half the yield displacement: elastic in both
-        joint.evaluate(&at(2.5 * yield_dx), false, false);
-        assert_eq!(joint.matrix_stiffness(1e-6)[0], k[0]);
-        assert_eq!(joint.resting_plateau_stiffness(1e-6)[0], k[0]);
-        // a damaged particle bond: the same stiffnesses either way
-        let (mut bond, mc) = testing::table1_bond();
-        bond.evaluate(&at(2.0 * mc.un()), false, false);
-        assert_eq!(
-            bond.resting_plateau_stiffness(1e-6),
-            bond.matrix_stiffness(1e-6)
-        );
     }
 }

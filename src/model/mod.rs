@@ -130,14 +130,6 @@ impl Model {
         [0, 1, 2].map(|k| if e[k] == FIXED { p[k] } else { u[e[k]] })
     }
 
-    /// Whether the model has an elastic–perfectly plastic interaction (a bar joint or a bond
-    /// interface).
-    pub fn has_plastic_bars(&self) -> bool {
-        self.interactions
-            .iter()
-            .any(|i| matches!(i.law, crate::law::Law::ElastoPlastic(_)))
-    }
-
     /// Mean tensile strength T0 of the particle bonds (N), if there are any.
     pub fn mean_contact_strength(&self) -> Option<f64> {
         self.mean_of_bonds(|l| l.tension.s0)

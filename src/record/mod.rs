@@ -140,10 +140,6 @@ pub struct Summary {
     pub last_resort_steps: usize,
     /// Dynamic jumps that failed (implicit).
     pub failed_jumps: usize,
-    /// The step from which the iteration matrix took bar joints and bond interfaces resting on
-    /// their plateau at their elastic stiffness, after nothing else could take that step
-    /// (implicit; 0: never).
-    pub plateau_unloads_from: usize,
 }
 
 impl Summary {

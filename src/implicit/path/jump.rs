@@ -120,41 +120,6 @@ impl State<'_> {
         self.factored_at = None;
     }
 
-    /// The step as a dynamic jump of the loading plate by `push` ([`State::snap_through`]; SPEC
-    /// §5: "fail or jump"), timed as the jumps' phase: the accepted step, loose when the relaxed
-    /// state stands above the jump's tolerance; or why it failed, the state back at `(u0, λ0)`.
-    pub(super) fn jump_step(
-        &mut self,
-        step: usize,
-        push: f64,
-        u0: &[f64],
-        lam0: f64,
-    ) -> Result<super::ladder::Accepted, String> {
-        let peak = self.peak;
-        let t_jump = std::time::Instant::now();
-        let jump = self.snap_through(step, push, peak);
-        self.timings.jumps += t_jump.elapsed().as_secs_f64();
-        match jump {
-            Ok((cycles, ratio)) => {
-                if std::env::var_os("RCDEM_TRACE").is_some() {
-                    eprintln!(
-                        "step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)"
-                    );
-                }
-                let converged = super::Converged {
-                    iterations: cycles,
-                    residual: ratio,
-                    loose: ratio > self.s.jump.tolerance,
-                };
-                Ok((converged, ControlKind::LoadPoint, push))
-            }
-            Err(reason) => {
-                self.restart_from(u0, lam0);
-                Err(reason)
-            }
-        }
-    }
-
     /// Dynamic jump: the loading plate is pushed by `push` beyond its current position and the
     /// model relaxed by the explicit scheme (Eq. 8 masses, adaptive damping; SPEC §6), the laws
     /// committed whenever a damage has grown by 0.05, to the next static equilibrium, which the

@@ -79,11 +79,6 @@ pub struct Settings {
     /// A step that no control and no dynamic jump could take is tried once more, as the last
     /// resort of the run, with a wider loose bound (`ladder.rs`); off = the run ends there.
     pub last_resort: bool,
-    /// A step that nothing took, in a model with bars, is tried once more (every control, the
-    /// jump, the last resort) with the resting plateaus of bar joints and bond interfaces elastic
-    /// in the iteration matrix, which stays so for the rest of the run
-    /// ([`crate::interaction::Interaction::resting_plateau_stiffness`]).
-    pub plateau_retry: bool,
     /// Parallelism of the factorization.
     pub par: Par,
 }
@@ -117,7 +112,6 @@ impl Default for Settings {
             consistent_tangent: false,
             hold_flicker: true,
             last_resort: true,
-            plateau_retry: true,
             par: Par::Seq,
         }
     }
@@ -228,10 +222,6 @@ pub struct Timings {
     pub last_resort_steps: usize,
     /// Dynamic jumps that failed (the step then went to the last resort, or the run ended).
     pub failed_jumps: usize,
-    /// The step (1-based) from which the iteration matrix took resting plateaus at their elastic
-    /// stiffness, after every control, the jump and the last resort had failed with the plateau
-    /// stiffness (0: never).
-    pub plateau_unloads_from: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
@@ -323,10 +313,6 @@ struct State<'a> {
     /// The step is the last resort of the run (`ladder.rs`): a wider loose bound, no progress
     /// asked of a loose step.
     last_resort: bool,
-    /// The iteration matrix takes a bar joint or bond interface resting on its plateau at its
-    /// elastic stiffness ([`crate::interaction::Interaction::resting_plateau_stiffness`]): set
-    /// for the rest of the run at the first step that nothing else could take.
-    plateau_unloads: bool,
 }
 
 impl<'a> State<'a> {
@@ -347,16 +333,9 @@ impl<'a> State<'a> {
 
     fn factor_current(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
-        let k = |i: &crate::interaction::Interaction| {
-            if self.plateau_unloads {
-                i.resting_plateau_stiffness(MATRIX_FLOOR)
-            } else {
-                i.matrix_stiffness(MATRIX_FLOOR)
-            }
-        };
-        self.system.assemble_with(self.model, k);
+        self.system.assemble(self.model, MATRIX_FLOOR);
         for (f, i) in self.factored.iter_mut().zip(&self.model.interactions) {
-            *f = k(i);
+            *f = i.matrix_stiffness(MATRIX_FLOOR);
         }
         self.timings.assembly += t.elapsed().as_secs_f64();
         self.factor_assembled()
@@ -533,7 +512,6 @@ pub fn run(
         localize_misses: 0,
         settle_first: false,
         last_resort: false,
-        plateau_unloads: false,
     };
     // force scale: a thousandth of the mean contact strength
     st.f_scale = 1e-3 * st.model.mean_contact_strength().unwrap_or(1.0);
@@ -748,79 +726,57 @@ pub fn run(
             Some(a) => a,
             None => {
                 let mut taken = None;
-                // what the retry with the resting plateaus elastic tried (pass 1)
-                let mut again = String::new();
-                for pass in 0..2 {
-                    if pass == 1 {
-                        if taken.is_some()
-                            || !settings.plateau_retry
-                            || st.plateau_unloads
-                            || !st.model.has_plastic_bars()
-                        {
-                            break;
+                if auto && settings.snap_through {
+                    // every control failed: the structure snaps through under all of them. Push
+                    // the loading plate and relax dynamically to the next equilibrium (SPEC §5:
+                    // "fail or jump"); the energy the damping takes is booked separately.
+                    let push = positive(last_incr[0], 0.0)
+                        .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
+                    let peak = st.peak;
+                    let t_jump = Instant::now();
+                    let jump = st.snap_through(step, push, peak);
+                    st.timings.jumps += t_jump.elapsed().as_secs_f64();
+                    match jump {
+                        Ok((cycles, ratio)) => {
+                            jumped = true;
+                            if std::env::var_os("RCDEM_TRACE").is_some() {
+                                eprintln!("step {step}: snap-through by a dynamic jump of {push:.3e} mm ({cycles} cycles)");
+                            }
+                            taken = Some((
+                                Converged {
+                                    iterations: cycles,
+                                    residual: ratio,
+                                    // a relaxed state that stands above the jump's tolerance
+                                    loose: ratio > settings.jump.tolerance,
+                                },
+                                ControlKind::LoadPoint,
+                                push,
+                            ));
                         }
-                        // nothing took the step with the plateau stiffness in the matrix: the
-                        // step once more, every control, the jump and the last resort, with the
-                        // resting plateaus elastic, and so on for the rest of the run (AE10 with
-                        // K = 5, seed 2 at a700a75, step 1,377: every control failed at a
-                        // residual floor of 2.7e-3 F_ref, the jump's static completion blew up
-                        // from 1.95e-2 to 0.72)
-                        st.plateau_unloads = true;
-                        st.timings.plateau_unloads_from = step;
-                        st.restart_from(&u0, lam0);
-                        st.factored_at = None;
-                        match st.climb(&start, &ladder, &mut again) {
-                            Ok(a) => taken = a,
-                            Err(e) => {
-                                failure = Some(e);
+                        Err(reason) => {
+                            st.restart_from(&u0, lam0);
+                            if crate::interrupt::requested() {
+                                // the user stopped the run during the jump: it ends at the last
+                                // converged step, not as a failure
+                                stop_reason = crate::interrupt::STOP_REASON.to_string();
                                 break 'steps;
                             }
-                        }
-                    }
-                    let reasons = if pass == 0 { &mut why } else { &mut again };
-                    if taken.is_none() && auto && settings.snap_through {
-                        // every control failed: the structure snaps through under all of them.
-                        // Push the loading plate and relax dynamically to the next equilibrium
-                        // (SPEC §5: "fail or jump"); the energy the damping takes is booked
-                        // separately.
-                        let push = positive(last_incr[0], 0.0)
-                            .max(0.02 * max_disp_step(ControlKind::LoadPoint, st.model));
-                        match st.jump_step(step, push, &u0, lam0) {
-                            Ok(a) => {
-                                jumped = true;
-                                taken = Some(a);
-                            }
-                            Err(reason) => {
-                                if crate::interrupt::requested() {
-                                    // the user stopped the run during the jump: it ends at the
-                                    // last converged step, not as a failure
-                                    stop_reason = crate::interrupt::STOP_REASON.to_string();
-                                    break 'steps;
-                                }
-                                st.timings.failed_jumps += 1;
-                                *reasons = format!("{reasons}; dynamic jump failed: {reason}");
-                            }
-                        }
-                    }
-                    if taken.is_none() && (pass == 1 || !resorted_first) {
-                        match st.last_resort(&start, &ladder, reasons) {
-                            Ok(a) => {
-                                by_last_resort = a.is_some();
-                                taken = a;
-                            }
-                            Err(e) => {
-                                failure = Some(e);
-                                break 'steps;
-                            }
+                            st.timings.failed_jumps += 1;
+                            why = format!("{why}; dynamic jump failed: {reason}");
                         }
                     }
                 }
-                if taken.is_none() && st.plateau_unloads && st.timings.plateau_unloads_from == step
-                {
-                    why = format!(
-                        "{why}; again with the resting plateaus of bar joints and bond interfaces \
-                         elastic in the matrix: {again}"
-                    );
+                if taken.is_none() && !resorted_first {
+                    match st.last_resort(&start, &ladder, &mut why) {
+                        Ok(a) => {
+                            by_last_resort = a.is_some();
+                            taken = a;
+                        }
+                        Err(e) => {
+                            failure = Some(e);
+                            break 'steps;
+                        }
+                    }
                 }
                 match taken {
                     Some(a) => a,
