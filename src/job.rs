@@ -247,6 +247,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         stood_relaxed: outcome.timings.stood_relaxed,
         last_resort_steps: outcome.timings.last_resort_steps,
         failed_jumps: outcome.timings.failed_jumps,
+        elastic_mass_retries: outcome.timings.elastic_mass_retries,
         ..Summary::default()
     };
     summary.fill_from_records(&outcome.records);

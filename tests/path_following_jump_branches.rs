@@ -256,3 +256,42 @@ fn the_last_relaxation_keeps_the_adaptive_damping_to_its_stall() {
         );
     }
 }
+
+/// A jump's last relaxation that fails without diverging (here: masses a thousand times Eq. 8's,
+/// so slow that it stops at its cycle cap far from equilibrium, and a static completion with too
+/// few iterations to finish from there) is done once more from the jump's start with the
+/// elastic masses, which take it to equilibrium: the run crosses its snap-throughs with no
+/// failed jump. Before, such a jump failed (AE10 with K = 5, seed 2, step 1,377: the secant
+/// masses let the bar segments ring at 1e4 N for 100,000 cycles; the elastic masses converged in
+/// 586 cycles).
+#[test]
+fn a_last_relaxation_that_fails_is_done_again_with_the_elastic_masses() {
+    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
+    let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
+    let mut settings = Settings::from_scenario(&s, &model);
+    settings.max_iterations = 6;
+    settings.jump_cycles = 5;
+    settings.last_resort = false;
+    settings.jump = JumpLimits {
+        masses: rcdem::explicit::masses::MassScaling {
+            mass_factor: 1e3,
+            ..Default::default()
+        },
+        max_cycles: 3_000,
+        stall_cycles: 3_000,
+        settle_cycles: 0,
+        early_completion: 1.0,
+        ..JumpLimits::default()
+    };
+    let out = run(&mut model, &settings, &mut NoObserver).unwrap();
+    eprintln!("{} jumps; {:?}", jumps(&out), out.timings);
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    assert!(out.completed, "{}", out.stop_reason);
+    assert!(
+        out.timings.elastic_mass_retries > 0,
+        "no last relaxation was done again: the branch under test was not reached"
+    );
+    assert_eq!(out.timings.failed_jumps, 0);
+    assert_eq!(out.timings.jump_restarts, 0, "no relaxation diverged");
+    assert_energy(&out);
+}

@@ -140,6 +140,9 @@ pub struct Summary {
     pub last_resort_steps: usize,
     /// Dynamic jumps that failed (implicit).
     pub failed_jumps: usize,
+    /// Last relaxations of a jump done once more with the elastic masses after they had failed
+    /// with the secant masses without diverging (implicit).
+    pub elastic_mass_retries: usize,
 }
 
 impl Summary {

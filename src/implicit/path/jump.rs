@@ -150,7 +150,7 @@ impl State<'_> {
         let start = Start::take(self);
         let max_cycles = self.s.jump.max_cycles;
         let explicit = if budget > 0 {
-            self.relax_explicitly(step, push, peak, budget.min(max_cycles), false)
+            self.relax_explicitly(step, push, peak, budget.min(max_cycles), false, false)
         } else {
             Err("no explicit relaxation".to_string())
         };
@@ -187,7 +187,29 @@ impl State<'_> {
                     eprintln!("jump {step}: {e}; relaxed explicitly without a cycle limit");
                 }
                 start.restore(self);
-                let last = self.relax_explicitly(step, push, peak, max_cycles, true);
+                let restarts = self.timings.jump_restarts;
+                let mut last = self.relax_explicitly(step, push, peak, max_cycles, true, false);
+                if let Err(first) = &last {
+                    if self.timings.jump_restarts == restarts {
+                        // it did not diverge, so it never left the secant masses: once more with
+                        // the elastic masses, which bound every stiffness a contact can regain
+                        // (AE10 with K = 5, seed 2, step 1,377: with the secant masses the
+                        // adaptive damping stalled at a ratio of 1.19 after 50,008 cycles, the
+                        // bar segments at 1e4 N each, and the local damping ended at 1.95e-2
+                        // with the load fallen from 35.3 to 24.3 kN; with the elastic masses the
+                        // relaxation converged in 586 cycles at 35.9 kN)
+                        start.restore(self);
+                        self.timings.elastic_mass_retries += 1;
+                        if trace {
+                            eprintln!("jump {step}: {first}; again with the elastic masses");
+                        }
+                        last = self
+                            .relax_explicitly(step, push, peak, max_cycles, true, true)
+                            .map_err(|again| {
+                                format!("{first}; again with the elastic masses: {again}")
+                            });
+                    }
+                }
                 if last.is_err() {
                     // the run ends at the start of the jump: its histories as they were
                     start.restore(self);
@@ -203,7 +225,9 @@ impl State<'_> {
 
     /// The jump by the explicit relaxation with at most `max_cycles` cycles per stage;
     /// `last_resort`: the jump's last relaxation, nothing of the jump is tried after it (if it
-    /// fails, the step goes to the run's last resort, `ladder.rs`, or the run ends).
+    /// fails, the step goes to the run's last resort, `ladder.rs`, or the run ends) but its
+    /// repetition with the elastic masses; `elastic_masses`: the masses start at the elastic
+    /// stiffnesses (the second rung of the restart ladder below) instead of the secants.
     fn relax_explicitly(
         &mut self,
         step: usize,
@@ -211,6 +235,7 @@ impl State<'_> {
         peak: f64,
         max_cycles: usize,
         last_resort: bool,
+        elastic_masses: bool,
     ) -> Result<(usize, f64), String> {
         use crate::explicit::{loading::Loading, masses::MassScaling, relax, Damping, Dynamics};
         let loading = Loading::from_model(self.model).map_err(|e| e.to_string())?;
@@ -251,8 +276,9 @@ impl State<'_> {
         let mut r = relax::Relaxed::default();
         // where the standing relaxation is held up: the body with the largest unbalanced force
         let mut held = String::new();
-        for (k, m) in masses.iter().enumerate() {
-            if k > 0 {
+        let first = usize::from(elastic_masses);
+        for (k, m) in masses.iter().enumerate().skip(first) {
+            if k > first {
                 start.restore(self);
                 self.timings.jump_restarts += 1;
             }

@@ -222,6 +222,9 @@ pub struct Timings {
     pub last_resort_steps: usize,
     /// Dynamic jumps that failed (the step then went to the last resort, or the run ended).
     pub failed_jumps: usize,
+    /// Last relaxations of a jump done once more with the elastic masses after they had failed,
+    /// without diverging, with the secant masses.
+    pub elastic_mass_retries: usize,
 }
 
 /// Result of a run: the records, the final state, and how it ended.
