@@ -188,9 +188,10 @@ impl State<'_> {
                 }
                 start.restore(self);
                 let restarts = self.timings.jump_restarts;
-                let mut last = self.relax_explicitly(step, push, peak, max_cycles, true, false);
+                let elastic = self.elastic_last_relaxation;
+                let mut last = self.relax_explicitly(step, push, peak, max_cycles, true, elastic);
                 if let Err(first) = &last {
-                    if self.timings.jump_restarts == restarts {
+                    if !elastic && self.timings.jump_restarts == restarts {
                         // it did not diverge, so it never left the secant masses: once more with
                         // the elastic masses, which bound every stiffness a contact can regain
                         // (AE10 with K = 5, seed 2, step 1,377: with the secant masses the
@@ -200,6 +201,10 @@ impl State<'_> {
                         // relaxation converged in 586 cycles at 35.9 kN)
                         start.restore(self);
                         self.timings.elastic_mass_retries += 1;
+                        // and so for the rest of the run: after AE10 K = 5 seed 2's step 1,377
+                        // the beam collapses by jumps whose secant-mass relaxations ring the same
+                        // way, 100,000 cycles each
+                        self.elastic_last_relaxation = true;
                         if trace {
                             eprintln!("jump {step}: {first}; again with the elastic masses");
                         }
