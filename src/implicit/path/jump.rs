@@ -191,7 +191,10 @@ impl State<'_> {
                 let elastic = self.elastic_last_relaxation;
                 let mut last = self.relax_explicitly(step, push, peak, max_cycles, true, elastic);
                 if let Err(first) = &last {
-                    if !elastic && self.timings.jump_restarts == restarts {
+                    if !elastic
+                        && self.timings.jump_restarts == restarts
+                        && !crate::interrupt::requested()
+                    {
                         // it did not diverge, so it never left the secant masses: once more with
                         // the elastic masses, which bound every stiffness a contact can regain
                         // (AE10 with K = 5, seed 2, step 1,377: with the secant masses the
