@@ -19,6 +19,16 @@ use rcdem::scenario::Scenario;
 use std::path::Path;
 
 fn solve(limits: JumpLimits, max_iterations: usize, jump_cycles: usize) -> Outcome {
+    solve_with(limits, max_iterations, jump_cycles, |_| {})
+}
+
+/// [`solve`] with further settings.
+fn solve_with(
+    limits: JumpLimits,
+    max_iterations: usize,
+    jump_cycles: usize,
+    set: impl Fn(&mut Settings),
+) -> Outcome {
     let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
     let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
     let mut settings = Settings::from_scenario(&s, &model);
@@ -26,6 +36,7 @@ fn solve(limits: JumpLimits, max_iterations: usize, jump_cycles: usize) -> Outco
     settings.max_iterations = max_iterations;
     settings.jump_cycles = jump_cycles;
     settings.jump = limits;
+    set(&mut settings);
     let out = run(&mut model, &settings, &mut NoObserver).unwrap();
     assert!(out.failure.is_none(), "{:?}", out.failure);
     out
@@ -261,20 +272,14 @@ fn the_last_relaxation_keeps_the_adaptive_damping_to_its_stall() {
 /// so slow that it stops at its cycle cap far from equilibrium, and a static completion with too
 /// few iterations to finish from there) is done once more from the jump's start with the
 /// elastic masses, which take it to equilibrium: the run crosses its snap-throughs with no
-/// failed jump. Before, such a jump failed (AE10 with K = 5, seed 2, step 1,377: the secant
+/// failed jump and ends on the branch the run with Eq. 8's masses ends on. Before, such a jump failed (AE10 with K = 5, seed 2, step 1,377: the secant
 /// masses let the bar segments ring at 1e4 N for 100,000 cycles; the elastic masses converged in
 /// 586 cycles).
 #[test]
 fn a_last_relaxation_that_fails_is_done_again_with_the_elastic_masses() {
-    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
-    let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
-    let mut settings = Settings::from_scenario(&s, &model);
-    settings.max_iterations = 6;
-    settings.jump_cycles = 5;
-    settings.last_resort = false;
-    settings.jump = JumpLimits {
+    let limits = |mass_factor: f64| JumpLimits {
         masses: rcdem::explicit::masses::MassScaling {
-            mass_factor: 1e3,
+            mass_factor,
             ..Default::default()
         },
         max_cycles: 3_000,
@@ -283,7 +288,8 @@ fn a_last_relaxation_that_fails_is_done_again_with_the_elastic_masses() {
         early_completion: 1.0,
         ..JumpLimits::default()
     };
-    let out = run(&mut model, &settings, &mut NoObserver).unwrap();
+    let no_last_resort = |s: &mut Settings| s.last_resort = false;
+    let out = solve_with(limits(1e3), 6, 5, no_last_resort);
     eprintln!("{} jumps; {:?}", jumps(&out), out.timings);
     assert!(out.failure.is_none(), "{:?}", out.failure);
     assert!(out.completed, "{}", out.stop_reason);
@@ -294,4 +300,24 @@ fn a_last_relaxation_that_fails_is_done_again_with_the_elastic_masses() {
     assert_eq!(out.timings.failed_jumps, 0);
     assert_eq!(out.timings.jump_restarts, 0, "no relaxation diverged");
     assert_energy(&out);
+    // the same beam with Eq. 8's masses: no retry, and the same peak and end
+    let production = solve_with(limits(1.0), 6, 5, no_last_resort);
+    let ends = |o: &Outcome| {
+        let peak = o.records.iter().map(|r| r.load_kn).fold(0.0, f64::max);
+        let last = o.records.last().unwrap();
+        (peak, last.deflection_mm, last.load_kn)
+    };
+    assert_eq!(production.timings.elastic_mass_retries, 0);
+    let ((p_h, d_h, l_h), (p_p, d_p, l_p)) = (ends(&out), ends(&production));
+    // the peak comes before the first jump: the same path
+    assert_eq!(p_h.to_bits(), p_p.to_bits());
+    // after the jumps, the same branch (measured: 0.49974 and 0.49970 kN at 0.0517 mm)
+    assert!(
+        (d_h - d_p).abs() < 1e-3 * d_p,
+        "end deflection {d_h} against {d_p}"
+    );
+    assert!(
+        (l_h - l_p).abs() < 1e-3 * l_p,
+        "end load {l_h} against {l_p}"
+    );
 }

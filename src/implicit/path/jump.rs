@@ -188,7 +188,10 @@ impl State<'_> {
                 }
                 start.restore(self);
                 let restarts = self.timings.jump_restarts;
-                let elastic = self.elastic_last_relaxation;
+                // once a last relaxation of the run needed the elastic masses, the later ones
+                // start with them: after AE10 K = 5 seed 2's step 1,377 the beam collapses by
+                // jumps whose secant-mass relaxations ring the same way, 100,000 cycles each
+                let elastic = self.timings.elastic_mass_retries > 0;
                 let mut last = self.relax_explicitly(step, push, peak, max_cycles, true, elastic);
                 if let Err(first) = &last {
                     if !elastic
@@ -204,10 +207,6 @@ impl State<'_> {
                         // relaxation converged in 586 cycles at 35.9 kN)
                         start.restore(self);
                         self.timings.elastic_mass_retries += 1;
-                        // and so for the rest of the run: after AE10 K = 5 seed 2's step 1,377
-                        // the beam collapses by jumps whose secant-mass relaxations ring the same
-                        // way, 100,000 cycles each
-                        self.elastic_last_relaxation = true;
                         if trace {
                             eprintln!("jump {step}: {first}; again with the elastic masses");
                         }

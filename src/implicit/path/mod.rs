@@ -223,7 +223,8 @@ pub struct Timings {
     /// Dynamic jumps that failed (the step then went to the last resort, or the run ended).
     pub failed_jumps: usize,
     /// Last relaxations of a jump done once more with the elastic masses after they had failed,
-    /// without diverging, with the secant masses.
+    /// without diverging, with the secant masses (from the first, the run's later last
+    /// relaxations start with the elastic masses).
     pub elastic_mass_retries: usize,
 }
 
@@ -316,9 +317,6 @@ struct State<'a> {
     /// The step is the last resort of the run (`ladder.rs`): a wider loose bound, no progress
     /// asked of a loose step.
     last_resort: bool,
-    /// A last relaxation of a jump of this run failed with the secant masses and was done again
-    /// with the elastic masses: the later last relaxations start with them (`jump.rs`).
-    elastic_last_relaxation: bool,
 }
 
 impl<'a> State<'a> {
@@ -518,7 +516,6 @@ pub fn run(
         localize_misses: 0,
         settle_first: false,
         last_resort: false,
-        elastic_last_relaxation: false,
     };
     // force scale: a thousandth of the mean contact strength
     st.f_scale = 1e-3 * st.model.mean_contact_strength().unwrap_or(1.0);
