@@ -10,7 +10,7 @@ use rcdem::validate::calibration::{fracture_energy_n_per_m, modulus_gpa, stress_
 use rcdem::validate::elastic::poisson;
 use rcdem::validate::metrics::{
     cracking_load, cracking_point, ductility_ratio, load_at_deflection, max_deflection, peak,
-    stiffness_loss_point, work_up_to,
+    stiffness_loss_point, work_under_plate_control, work_up_to,
 };
 use rcdem::validate::readback::ContactState;
 use rcdem::validate::shear::{
@@ -33,6 +33,29 @@ fn load_and_work_along_a_path_with_a_snap_back() {
     // to 0.5 mm: 0.5 − 0.5 (10 + 6) 0.01 + 0.5 (6 + 4) 0.41 = 0.5 − 0.08 + 2.05
     assert!((work_up_to(&r, 0.5).unwrap() - 2.47).abs() < 1e-12);
     assert_eq!(max_deflection(&r), 0.5);
+}
+
+#[test]
+fn work_under_plate_control_drops_at_a_snap_back() {
+    // rise to 10 kN at 0.1 mm, snap back to 0.06 mm at 4 kN, return on the softening branch to
+    // 0.16 mm at 1 kN, through 0.1 mm at 4 − (0.04/0.1) · 3 = 2.8 kN
+    let r = curve(&[(0.1, 10.0), (0.06, 4.0), (0.16, 1.0)]);
+    // a plate-controlled test: 0.5 · 10 · 0.1, the drop from 10 to 2.8 kN at 0.1 mm (no area),
+    // then the branch from (0.1, 2.8) to (0.16, 1): 0.5 (2.8 + 1) 0.06
+    let w = work_under_plate_control(&r);
+    assert!((w - (0.5 + 0.114)).abs() < 1e-12, "{w}");
+    // the path's own work counts the snap-back with its sign and is smaller
+    let along = work_up_to(&r, 0.16).unwrap();
+    assert!((along - (0.5 - 0.5 * 14.0 * 0.04 + 0.5 * 5.0 * 0.1)).abs() < 1e-12);
+    assert!(along < w);
+    // without a snap-back it is the path's work
+    let monotone = curve(&[(0.1, 10.0), (0.2, 5.0), (0.3, 0.0)]);
+    let w = work_under_plate_control(&monotone);
+    assert!((w - work_up_to(&monotone, 0.3).unwrap()).abs() < 1e-12);
+    assert!((w - (0.5 + 0.75 + 0.25)).abs() < 1e-12);
+    // a path that ends inside its snap-back adds nothing after the turn
+    let cut = curve(&[(0.1, 10.0), (0.08, 6.0)]);
+    assert!((work_under_plate_control(&cut) - 0.5).abs() < 1e-12);
 }
 
 #[test]

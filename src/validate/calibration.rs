@@ -142,10 +142,14 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
     else {
         return (Vec::new(), Vec::new());
     };
-    // a block of the platen study: information rows, named by its friction coefficient
-    let platen = platen_friction
-        .map(|mu| format!(", platens with Coulomb friction μ_p = {mu}"))
-        .unwrap_or_default();
+    // a block of the platen study or of the explicit cross-check: information rows, named by
+    // its platen friction or its solver
+    let platen = match (platen_friction, case.explicit_cross_check()) {
+        (Some(mu), _) => format!(", platens with Coulomb friction μ_p = {mu}"),
+        (None, true) => EXPLICIT_LABEL.to_string(),
+        (None, false) => String::new(),
+    };
+    let info_only = !platen.is_empty();
     let rows = refs.macro_table(table);
     let src = table.macro_label();
     let section = table.section();
@@ -158,7 +162,7 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
     let mut why = Vec::new();
     // elastic constants: from the tension block for Table 1 (its compression block is the same
     // packing), from the compression block for Table 3 (the only one)
-    let elastic_here = platen_friction.is_none()
+    let elastic_here = !info_only
         && matches!(
             (table, test),
             (Table::One, BlockTest::Tension) | (Table::Three, _)
@@ -253,16 +257,19 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
         let s: Vec<(u64, Result<f64, String>)> =
             runs.iter().map(|r| (r.seed, peak_stress(r))).collect();
         let (m, d) = aggregate(&s, "MPa", 2);
-        let c = if platen_friction.is_some() {
+        let c = if info_only {
+            let why_info = if platen_friction.is_some() {
+                "the paper does not say how its platens hold the block; the target row above uses \
+                 the bonded ties of SPEC §3.4"
+            } else {
+                "the target row above is the implicit run's"
+            };
             Check::new(
                 &section,
                 &format!("{label}{platen}"),
                 "MPa",
                 Target::Info,
-                &format!(
-                    "{src}: {s_ref} MPa (the paper does not say how its platens hold the block; the \
-                     target row above uses the bonded ties of SPEC §3.4)"
-                ),
+                &format!("{src}: {s_ref} MPa ({why_info})"),
                 m,
             )
         } else {
@@ -334,24 +341,139 @@ pub fn checks(case: &Case, runs: &[&SeedRun], refs: &References) -> (Vec<Check>,
             if !jumped.is_empty() {
                 d.push_str(&format!("; {}", jumped.join("; ")));
             }
-            let c = Check::new(
-                &section,
-                "G_t = dissipated energy / (b t)",
-                "N/m",
-                Target::Within {
-                    reference: g_ref,
-                    tolerance: TOL_G_T,
-                },
-                &format!("{src} (tolerance ours)"),
-                m,
-            )
+            let label = format!("G_t = dissipated energy / (b t){platen}");
+            let c = if info_only {
+                Check::new(
+                    &section,
+                    &label,
+                    "N/m",
+                    Target::Info,
+                    &format!("{src}: {g_ref} N/m (the target row above is the implicit run's)"),
+                    m,
+                )
+            } else {
+                Check::new(
+                    &section,
+                    &label,
+                    "N/m",
+                    Target::Within {
+                        reference: g_ref,
+                        tolerance: TOL_G_T,
+                    },
+                    &format!("{src} (tolerance ours)"),
+                    m,
+                )
+            }
             .with_detail(d)
-            .with_commands(commands);
-            why.extend(why_fracture_energy(&c, runs));
+            .with_commands(commands.clone());
+            if !info_only {
+                why.extend(why_fracture_energy(&c, runs));
+            }
             out.push(c);
+            // the area under the curve a plate-controlled test records
+            let w: Vec<(u64, Result<f64, String>)> = runs
+                .iter()
+                .map(|r| (r.seed, plate_work(r).map(|p| p.g_n_per_m)))
+                .collect();
+            let (m, mut d) = aggregate(&w, "N/m", 1);
+            let split: Vec<String> = runs
+                .iter()
+                .filter_map(|r| plate_work(r).ok().map(|p| format!("seed {}: {p}", r.seed)))
+                .collect();
+            if !split.is_empty() {
+                d.push_str(&format!("; {}", split.join("; ")));
+            }
+            out.push(
+                Check::new(
+                    &section,
+                    &format!(
+                        "work of fracture under plate control / (b t): the area under the curve of a \
+                         monotonic plate displacement (no snap-back: the load drops at the peak \
+                         displacement){platen}"
+                    ),
+                    "N/m",
+                    Target::Info,
+                    &format!(
+                        "{src}: G_t = {g_ref} N/m, if the paper's G_t is the area under its curve (its \
+                         runs are explicit, the plate at a prescribed velocity; the paper does not say \
+                         how it measured G_t)"
+                    ),
+                    m,
+                )
+                .with_detail(d)
+                .with_commands(commands),
+            );
         }
     }
     (out, why)
+}
+
+/// Suffix of the rows of the explicit cross-check ([`super::cases::explicit_cases`]).
+pub const EXPLICIT_LABEL: &str = ", explicit solver (the paper's method, SPEC §6)";
+
+/// The energies of a softened tension run under plate control ([`plate_work`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlateWork {
+    /// Work of fracture under plate control over the section (N/m).
+    pub g_n_per_m: f64,
+    /// Work of fracture under plate control (J, [`super::metrics::work_under_plate_control`]).
+    pub work_j: f64,
+    /// The run's external work along its own path, at its peak and at its end (J).
+    pub work_at_peak_j: f64,
+    pub work_at_end_j: f64,
+    /// Energy stored at the peak and at the end, dissipated by the contacts at the end (J).
+    pub stored_at_peak_j: f64,
+    pub stored_at_end_j: f64,
+    pub dissipated_j: f64,
+}
+
+impl PlateWork {
+    /// What a plate-controlled test loses in its drop: the work it does less what the contacts
+    /// dissipate and what is still stored at the end (J).
+    pub fn lost_in_the_drop_j(&self) -> f64 {
+        self.work_j - self.dissipated_j - self.stored_at_end_j
+    }
+}
+
+impl std::fmt::Display for PlateWork {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{:.3} J under plate control = {:.3} J dissipated by the contacts + {:.3} J stored at the end + \
+             {:.3} J lost in the drop; along its own path the run's work is {:.3} J at the peak (stored \
+             {:.3} J) and {:.3} J at the end",
+            self.work_j,
+            self.dissipated_j,
+            self.stored_at_end_j,
+            self.lost_in_the_drop_j(),
+            self.work_at_peak_j,
+            self.stored_at_peak_j,
+            self.work_at_end_j
+        )
+    }
+}
+
+/// The work of fracture under plate control of a tension run that softened (as
+/// [`fracture_energy`]), with the energies at its peak and end.
+fn plate_work(run: &SeedRun) -> Result<PlateWork, String> {
+    let (b, _, t) = geometry(run).ok_or_else(|| run.status())?;
+    fracture_energy(run)?;
+    let peak = run
+        .records
+        .iter()
+        .max_by(|a, b| a.load_kn.total_cmp(&b.load_kn))
+        .ok_or_else(|| run.status())?;
+    let last = run.records.last().ok_or_else(|| run.status())?;
+    let work_j = super::metrics::work_under_plate_control(&run.records);
+    Ok(PlateWork {
+        g_n_per_m: fracture_energy_n_per_m(work_j, b, t),
+        work_j,
+        work_at_peak_j: peak.external_work_j,
+        work_at_end_j: last.external_work_j,
+        stored_at_peak_j: peak.stored_j,
+        stored_at_end_j: last.stored_j,
+        dissipated_j: last.dissipated_j,
+    })
 }
 
 /// Why the modulus missed: the elastic network (coordination number, E/E_c of the paper).
@@ -488,6 +610,43 @@ fn standing_after_first_failure(runs: &[&SeedRun], s_ref: f64) -> String {
     }
 }
 
+/// The part of a G_t miss that is the snap-back of the block (empty when no run snapped back):
+/// the energy a plate-controlled test loses in its drop, against the gap between `g` (N/m, the
+/// dissipated energy) and the paper's `g_ref`.
+fn why_snap_back(runs: &[&SeedRun], g: f64, g_ref: f64) -> String {
+    let works: Vec<(u64, PlateWork)> = runs
+        .iter()
+        .filter_map(|r| plate_work(r).ok().map(|p| (r.seed, p)))
+        .collect();
+    let snapped: Vec<String> = works
+        .iter()
+        .filter(|(_, p)| p.stored_at_peak_j > p.dissipated_j)
+        .map(|(seed, p)| {
+            format!(
+                "seed {seed}: {:.3} J stored at the peak against {:.3} J dissipated; its work falls from {:.3} to {:.3} J",
+                p.stored_at_peak_j, p.dissipated_j, p.work_at_peak_j, p.work_at_end_j
+            )
+        })
+        .collect();
+    if snapped.is_empty() {
+        return String::new();
+    }
+    let g_plate = works.iter().map(|(_, p)| p.g_n_per_m).sum::<f64>() / works.len() as f64;
+    format!(
+        " The block also snaps back: at its peak it stores more elastic energy than its crack dissipates to \
+         the end, and along the static path the implicit solver follows the difference goes back to the plate \
+         ({}). A test or an explicit run at a prescribed plate displacement cannot follow that branch: its load \
+         drops at the peak displacement and the difference goes into the motion of the drop and the damping. \
+         The area under such a curve, the work of fracture under plate control of the next row, is {g_plate:.1} \
+         N/m ({:+.1} % of the paper's). If the paper's G_t is that area (it does not say how it measured G_t; \
+         its runs are explicit, the plate at a prescribed velocity), {:.0} % of the gap is the energy lost in \
+         the drop, not the crack; the explicit cross-check rows below run the same blocks by the paper's method.",
+        snapped.join("; "),
+        100.0 * (g_plate / g_ref - 1.0),
+        100.0 * (g_plate - g) / (g_ref - g)
+    )
+}
+
 /// Why G_t is missing or missed: the state of the runs that did not soften, and the energy
 /// against the contact fracture energy.
 fn why_fracture_energy(c: &Check, runs: &[&SeedRun]) -> Option<Why> {
@@ -549,6 +708,9 @@ fn why_fracture_energy(c: &Check, runs: &[&SeedRun]) -> Option<Why> {
             },
             cracked.join("; ")
         ));
+        if let Target::Within { reference, .. } = c.target {
+            text.push_str(&why_snap_back(runs, g, reference));
+        }
     }
     if text.is_empty() {
         None

@@ -1,8 +1,10 @@
 //! The validation cases: which scenario file, what it validates, and the quick subset.
 //!
-//! Every case is one scenario of `scenarios/` run unchanged except for its seed; the micro-
+//! Every case is one scenario of `scenarios/` run unchanged except for its seed (and, for the
+//! cross-check of the paper's own method, the solver: `rcdem run --solver explicit`); the micro-
 //! properties are the paper's (Tables 1(a) and 3(a)) and are never tuned here.
 
+use crate::scenario::SolverKind;
 use std::path::PathBuf;
 
 /// Which calibration table a block test belongs to.
@@ -65,16 +67,34 @@ pub struct Case {
     /// Scenario file, relative to the repository root.
     pub scenario: PathBuf,
     pub kind: CaseKind,
+    /// The solver instead of the scenario's `solver.kind` (`None`: the scenario's). A case with
+    /// another solver than its scenario's is a cross-check: its rows are information beside
+    /// the targets of the scenario's own case.
+    pub solver: Option<SolverKind>,
 }
 
 impl Case {
-    /// A case named `id` for the scenario at `scenario`.
+    /// A case named `id` for the scenario at `scenario`, with the scenario's solver.
     pub fn new(id: &str, scenario: &str, kind: CaseKind) -> Case {
         Case {
             id: id.to_string(),
             scenario: PathBuf::from(scenario),
             kind,
+            solver: None,
         }
+    }
+
+    /// The same case run with `solver`.
+    pub fn with_solver(self, solver: SolverKind) -> Case {
+        Case {
+            solver: Some(solver),
+            ..self
+        }
+    }
+
+    /// Whether the case runs with the explicit solver instead of its scenario's.
+    pub fn explicit_cross_check(&self) -> bool {
+        self.solver == Some(SolverKind::Explicit)
     }
 }
 
@@ -139,6 +159,22 @@ pub fn platen_cases() -> Vec<Case> {
     .collect()
 }
 
+/// The cross-check of the Table 1 tension block with the paper's own method: the same block and
+/// seeds run by the explicit centred-difference solver with density scaling (SPEC §6), whose
+/// plate moves in prescribed increments and so cannot follow the snap-back after the peak (the
+/// energy the implicit path gives back to the plate along it goes into the motion of the drop
+/// and the damping) — what the work of fracture of a plate-controlled test is (session 20).
+pub fn explicit_cases() -> Vec<Case> {
+    calibration_cases()
+        .into_iter()
+        .filter(|c| c.id == "table1_tension")
+        .map(|c| Case {
+            id: format!("{}_explicit", c.id),
+            ..c.with_solver(SolverKind::Explicit)
+        })
+        .collect()
+}
+
 /// The Bosco beams of Table 2: AE0–AE10 with K = 0.001 and AE4–AE10 with K = 5.
 pub fn bosco_cases() -> Vec<Case> {
     let mut cases = Vec::new();
@@ -190,6 +226,7 @@ pub fn shear_cases() -> Vec<Case> {
 /// Every case of the full validation.
 pub fn full_cases() -> Vec<Case> {
     let mut cases = calibration_cases();
+    cases.extend(explicit_cases());
     cases.extend(platen_cases());
     cases.extend(bosco_cases());
     cases.extend(shear_cases());

@@ -53,6 +53,31 @@ pub fn work_up_to(records: &[StepRecord], d: f64) -> Option<f64> {
     None
 }
 
+/// Work of fracture under plate control (kN·mm = J): the area under the curve that a test at a
+/// monotonically growing plate displacement records — a testing machine, or an explicit run
+/// whose plate moves at a prescribed rate (the paper's). Such a test cannot follow a snap-back:
+/// at the deflection where the path turns back its load drops at once to the branch the path
+/// returns on, and the elastic energy the path gives back to the plate along the snap-back goes
+/// into the motion of the drop instead (lost to damping). So only the parts of the path beyond
+/// the largest deflection reached before them count (`∫ P dδ` over `δ > max δ so far`, the load
+/// linear between records); on a path without snap-back it is the whole work `∫ P dδ`.
+pub fn work_under_plate_control(records: &[StepRecord]) -> f64 {
+    let pts: Vec<(f64, f64)> = path(records).collect();
+    let mut reached = 0.0_f64;
+    let mut w = 0.0;
+    for s in pts.windows(2) {
+        let ((d0, p0), (d1, p1)) = (s[0], s[1]);
+        if d1 > reached {
+            // the part of the segment beyond the deflection reached so far
+            let from = d0.max(reached);
+            let load = |d: f64| p0 + (d - d0) / (d1 - d0) * (p1 - p0);
+            w += 0.5 * (load(from) + p1) * (d1 - from);
+            reached = d1;
+        }
+    }
+    w
+}
+
 /// Largest deflection reached along the path.
 pub fn max_deflection(records: &[StepRecord]) -> f64 {
     records.iter().map(|r| r.deflection_mm).fold(0.0, f64::max)

@@ -6,7 +6,7 @@ use super::readback::{read_curve, read_summary, RunSummary};
 use super::ProgressEvent;
 use crate::job::{self, RunOptions};
 use crate::record::StepRecord;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, SolverKind};
 use std::path::{Path, PathBuf};
 
 /// One run of a case with one seed: what it wrote, or why it wrote nothing.
@@ -76,8 +76,13 @@ pub fn run_dir(out_dir: &Path, case: &Case, seed: u64) -> PathBuf {
 
 /// The CLI command that reproduces a run.
 pub fn command(case: &Case, seed: u64, dir: &Path) -> String {
+    let solver = match case.solver {
+        Some(SolverKind::Explicit) => " --solver explicit",
+        Some(SolverKind::Implicit) => " --solver implicit",
+        None => "",
+    };
     format!(
-        "rcdem run {} --seed {seed} --out {}",
+        "rcdem run {}{solver} --seed {seed} --out {}",
         case.scenario.display(),
         dir.display()
     )
@@ -123,7 +128,7 @@ pub fn run_seed(
     };
     let opts = RunOptions {
         out_dir: dir.clone(),
-        solver: scenario.solver.kind,
+        solver: case.solver.unwrap_or(scenario.solver.kind),
         threads: 1,
         progress: Some(&mut on_step),
     };
