@@ -105,6 +105,16 @@ enum Command {
         /// reported as not run, with the command that runs them).
         #[arg(long)]
         report_only: bool,
+        /// The report (default validation/report.md; validation/quick/report.md with --quick).
+        #[arg(long)]
+        report: Option<PathBuf>,
+        /// Runs at a time, each on one thread (at least 1; the runs and the report are the same
+        /// whatever the number).
+        #[arg(long, default_value_t = 1, value_parser = threads_arg, allow_negative_numbers = true)]
+        jobs: usize,
+        /// No progress bars.
+        #[arg(long)]
+        quiet: bool,
     },
 }
 
@@ -313,7 +323,18 @@ fn dispatch(cli: Cli) -> Result<()> {
             out,
             reuse,
             report_only,
-        } => validate(quick, out, reuse, report_only),
+            report,
+            jobs,
+            quiet,
+        } => validate(ValidateArgs {
+            quick,
+            out,
+            reuse,
+            report_only,
+            report,
+            jobs,
+            quiet,
+        }),
     }
 }
 
@@ -368,17 +389,41 @@ fn bench(
     Ok(())
 }
 
-fn validate(quick: bool, out: Option<PathBuf>, reuse: bool, report_only: bool) -> Result<()> {
-    let mut opts = rcdem::validate::ValidateOptions {
-        quick,
-        reuse,
-        report_only,
-        ..Default::default()
+/// The options of `rcdem validate`.
+struct ValidateArgs {
+    quick: bool,
+    out: Option<PathBuf>,
+    reuse: bool,
+    report_only: bool,
+    report: Option<PathBuf>,
+    jobs: usize,
+    quiet: bool,
+}
+
+fn validate(a: ValidateArgs) -> Result<()> {
+    let base = if a.quick {
+        rcdem::validate::ValidateOptions::quick()
+    } else {
+        rcdem::validate::ValidateOptions::default()
     };
-    if let Some(o) = out {
+    let mut opts = rcdem::validate::ValidateOptions {
+        reuse: a.reuse,
+        report_only: a.report_only,
+        jobs: a.jobs,
+        ..base
+    };
+    if let Some(o) = a.out {
         opts.out_dir = o;
     }
-    let report = rcdem::validate::run(&opts).context("validation")?;
+    if let Some(r) = a.report {
+        opts.report_path = r;
+    }
+    let bars = ValidateBars::new(a.quiet);
+    let shown = bars.clone();
+    opts.progress = Some(Box::new(move |e| shown.show(e)));
+    let result = rcdem::validate::run(&opts);
+    bars.finish();
+    let report = result.context("validation")?;
     say!(
         "wrote {} ({} runs, {:.0} s)",
         report.report_path.display(),
@@ -386,6 +431,103 @@ fn validate(quick: bool, out: Option<PathBuf>, reuse: bool, report_only: bool) -
         report.wall_s
     );
     Ok(())
+}
+
+/// The progress of `rcdem validate` on a terminal: a bar over the runs and a line per running
+/// run (step, load, peak, deflection, damage), a line printed above them as each run ends;
+/// hidden when standard error is not a terminal or with `--quiet`.
+#[derive(Clone)]
+struct ValidateBars {
+    multi: indicatif::MultiProgress,
+    runs: ProgressBar,
+    running: std::sync::Arc<std::sync::Mutex<Vec<RunningBar>>>,
+}
+
+/// The spinner of one running run, by case and seed.
+type RunningBar = ((String, u64), ProgressBar);
+
+impl ValidateBars {
+    fn new(quiet: bool) -> ValidateBars {
+        let multi = indicatif::MultiProgress::new();
+        if quiet || !std::io::stderr().is_terminal() {
+            multi.set_draw_target(ProgressDrawTarget::hidden());
+        }
+        let runs = multi.add(ProgressBar::new(0));
+        runs.set_style(
+            ProgressStyle::with_template("runs {pos}/{len} [{elapsed}] {wide_bar}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        ValidateBars {
+            multi,
+            runs,
+            running: Default::default(),
+        }
+    }
+
+    fn show(&self, e: &rcdem::validate::ProgressEvent<'_>) {
+        use rcdem::validate::ProgressEvent;
+        let Ok(mut running) = self.running.lock() else {
+            return;
+        };
+        match e {
+            ProgressEvent::RunStarted {
+                case, seed, total, ..
+            } => {
+                self.runs.set_length(*total as u64);
+                let bar = self.multi.add(ProgressBar::new_spinner());
+                bar.set_style(
+                    ProgressStyle::with_template("{spinner} {prefix} step {pos} {msg} [{elapsed}]")
+                        .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+                );
+                bar.set_prefix(format!("{case} seed {seed}"));
+                bar.enable_steady_tick(std::time::Duration::from_millis(200));
+                running.push(((case.to_string(), *seed), bar));
+            }
+            ProgressEvent::Step {
+                case,
+                seed,
+                record: r,
+                peak_kn,
+            } => {
+                if let Some((_, bar)) = running.iter().find(|(k, _)| k.0 == *case && k.1 == *seed) {
+                    bar.set_position(r.step as u64);
+                    bar.set_message(format!(
+                        "P {:.3} kN (peak {:.3}) δ {:.4} mm | {} damaged | {}",
+                        r.load_kn, peak_kn, r.deflection_mm, r.damaged_contacts, r.control
+                    ));
+                }
+            }
+            ProgressEvent::RunFinished {
+                case,
+                seed,
+                index,
+                total,
+                status,
+            } => {
+                if let Some(k) = running
+                    .iter()
+                    .position(|(k, _)| k.0 == *case && k.1 == *seed)
+                {
+                    let (_, bar) = running.remove(k);
+                    bar.finish_and_clear();
+                    self.multi.remove(&bar);
+                }
+                self.runs.inc(1);
+                self.multi
+                    .println(format!("[{index}/{total}] {case} seed {seed}: {status}"))
+                    .ok();
+            }
+        }
+    }
+
+    fn finish(&self) {
+        if let Ok(running) = self.running.lock() {
+            for (_, bar) in running.iter() {
+                bar.finish_and_clear();
+            }
+        }
+        self.runs.finish_and_clear();
+    }
 }
 
 /// `n` threads for the factorizations (faer) and the law updates (rayon's global pool).

@@ -327,6 +327,10 @@ fn bad_flags_and_an_unwritable_out_are_named() {
             "must be a whole number ≥ 0",
         ),
         (
+            vec!["validate".into(), "--jobs".into(), "0".into()],
+            "must be at least 1",
+        ),
+        (
             vec![
                 "run".into(),
                 beam.into(),

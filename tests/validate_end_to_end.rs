@@ -7,14 +7,14 @@
 use rcdem::validate::cases::{BlockTest, Case, CaseKind, Table};
 use rcdem::validate::check::Verdict;
 use rcdem::validate::{run_cases, ValidateOptions};
-use std::cell::Cell;
-use std::rc::Rc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 #[test]
 fn small_tension_block_gives_e_and_sigma_t_in_a_report() {
     let tmp = std::env::temp_dir().join(format!("rcdem-validate-e2e-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
-    let steps = Rc::new(Cell::new(0usize));
+    let steps = Arc::new(AtomicUsize::new(0));
     let seen = steps.clone();
     let opts = ValidateOptions {
         quick: true,
@@ -23,7 +23,7 @@ fn small_tension_block_gives_e_and_sigma_t_in_a_report() {
         seeds: vec![1, 2],
         progress: Some(Box::new(move |e| {
             if let rcdem::validate::ProgressEvent::Step { .. } = e {
-                seen.set(seen.get() + 1);
+                seen.fetch_add(1, Ordering::Relaxed);
             }
         })),
         ..ValidateOptions::default()
@@ -41,7 +41,7 @@ fn small_tension_block_gives_e_and_sigma_t_in_a_report() {
     // quick: the first seed only
     assert_eq!(report.runs.len(), 1);
     assert_eq!(report.runs[0].seed, 1);
-    assert!(steps.get() > 0, "progress saw the steps");
+    assert!(steps.load(Ordering::Relaxed) > 0, "progress saw the steps");
     let find = |prefix: &str| {
         report
             .checks

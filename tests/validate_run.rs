@@ -1,18 +1,23 @@
 //! The real validation, for maintainers (ignored by default: minutes to an hour):
 //!
 //! ```text
-//! cargo test --release --test validate_run -- --ignored quick    # validation/report.md, --quick subset
+//! cargo test --release --test validate_run -- --ignored quick    # validation/quick/, --quick subset
 //! cargo test --release --test validate_run -- --ignored full     # every case, seeds 1 and 2
 //! cargo test --release --test validate_run -- --ignored rewrite  # full report from the runs on disk
 //! ```
-//! Both do what `rcdem validate [--quick]` does: runs into validation/runs/, the report into
-//! validation/report.md.
+//! They do what `rcdem validate [--quick]` does: runs into validation/runs/, the report into
+//! validation/report.md (the quick subset into validation/quick/runs/ and
+//! validation/quick/report.md).
 
 use rcdem::validate::{run, ProgressEvent, ValidateOptions};
 
 fn options(quick: bool) -> ValidateOptions {
+    let base = if quick {
+        ValidateOptions::quick()
+    } else {
+        ValidateOptions::default()
+    };
     ValidateOptions {
-        quick,
         reuse: false,
         progress: Some(Box::new(|e| match e {
             ProgressEvent::RunStarted {
@@ -26,12 +31,12 @@ fn options(quick: bool) -> ValidateOptions {
             } => eprintln!("  {case} seed {seed}: {status}"),
             ProgressEvent::Step { .. } => {}
         })),
-        ..ValidateOptions::default()
+        ..base
     }
 }
 
 #[test]
-#[ignore = "runs the quick validation (about a minute) and rewrites validation/report.md"]
+#[ignore = "runs the quick validation (about a minute) into validation/quick/"]
 fn quick() {
     let r = run(&options(true)).expect("quick validation");
     eprintln!("{r}");

@@ -49,6 +49,12 @@ pub enum ValidateError {
     NoSeeds,
     #[error("no cases to run")]
     NoCases,
+    #[error("jobs = 0: at least one run at a time")]
+    NoJobs,
+    #[error("could not start a worker thread for the runs")]
+    Thread { source: std::io::Error },
+    #[error("a worker thread of the runs panicked")]
+    WorkerPanicked,
     #[error("{path}: no such folder of reference CSVs: run `rcdem validate` from the repository root (the folder holding scenarios/ and validation/)")]
     NoReferences { path: PathBuf },
 }
@@ -88,8 +94,8 @@ pub enum ProgressEvent<'a> {
     },
 }
 
-/// Progress callback.
-pub type ProgressFn = dyn Fn(&ProgressEvent<'_>);
+/// Progress callback (called from the worker threads of parallel runs, [`ValidateOptions::jobs`]).
+pub type ProgressFn = dyn Fn(&ProgressEvent<'_>) + Sync;
 
 /// How to validate.
 pub struct ValidateOptions {
@@ -110,8 +116,28 @@ pub struct ValidateOptions {
     pub reuse: bool,
     /// Run nothing: write the report from the runs on disk, a missing run reported as not run.
     pub report_only: bool,
+    /// Runs at a time (default 1; at least 1). Each run is one thread and independent of the
+    /// others, so the runs and the report are the same bit for bit whatever the number.
+    pub jobs: usize,
     /// Called at the start and end of every run and after every step.
     pub progress: Option<Box<ProgressFn>>,
+}
+
+/// Where the quick subset goes by default ([`ValidateOptions::quick`]): its own folder, so that a
+/// quick check never replaces the full report, its figures and its runs.
+pub const QUICK_DIR: &str = "validation/quick";
+
+impl ValidateOptions {
+    /// The quick subset with its runs in `validation/quick/runs` and its report in
+    /// `validation/quick/report.md` ([`QUICK_DIR`]); the rest as [`Default`].
+    pub fn quick() -> Self {
+        ValidateOptions {
+            quick: true,
+            out_dir: std::path::Path::new(QUICK_DIR).join("runs"),
+            report_path: std::path::Path::new(QUICK_DIR).join("report.md"),
+            ..Default::default()
+        }
+    }
 }
 
 impl Default for ValidateOptions {
@@ -125,6 +151,7 @@ impl Default for ValidateOptions {
             reference_dir: reference::default_dir(),
             reuse: false,
             report_only: false,
+            jobs: 1,
             progress: None,
         }
     }
@@ -141,6 +168,7 @@ impl std::fmt::Debug for ValidateOptions {
             .field("reference_dir", &self.reference_dir)
             .field("reuse", &self.reuse)
             .field("report_only", &self.report_only)
+            .field("jobs", &self.jobs)
             .field("progress", &self.progress.is_some())
             .finish()
     }
@@ -327,55 +355,58 @@ pub fn run_cases(
         std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
     }
     let progress = opts.progress.as_deref();
-    let total = cases.len() * seeds.len();
-    let mut all = Vec::with_capacity(total);
-    for case in cases {
-        for &seed in &seeds {
-            let index = all.len() + 1;
-            let dir = runs::run_dir(&opts.out_dir, case, seed);
-            let command = runs::command(case, seed, &dir);
-            if let Some(p) = progress {
-                p(&ProgressEvent::RunStarted {
-                    case: &case.id,
-                    seed,
-                    index,
-                    total,
-                    command: &command,
-                });
-            }
-            let done = opts.reuse && dir.join("summary.json").exists();
-            // after an interruption the remaining runs are read as they are on disk
-            let r = if opts.report_only || crate::interrupt::requested() {
-                let mut r = runs::read_seed(case, seed, &opts.root, &opts.out_dir);
-                if r.summary.is_none() && r.records.is_empty() {
-                    r.error = Some(if opts.report_only {
-                        format!(
-                            "not run (the report was written with --report-only; run it with `{command}`)"
-                        )
-                    } else {
-                        format!(
-                            "not run (the validation was interrupted before it; run it with `{command}`)"
-                        )
-                    });
-                }
-                r
-            } else if done {
-                runs::read_seed(case, seed, &opts.root, &opts.out_dir)
-            } else {
-                runs::run_seed(case, seed, &opts.root, &opts.out_dir, progress)
-            };
-            if let Some(p) = progress {
-                p(&ProgressEvent::RunFinished {
-                    case: &case.id,
-                    seed,
-                    index,
-                    total,
-                    status: &r.status(),
-                });
-            }
-            all.push(r);
+    // every run of the validation in report order: case by case, seed by seed
+    let tasks: Vec<(&Case, u64)> = cases
+        .iter()
+        .flat_map(|c| seeds.iter().map(move |&s| (c, s)))
+        .collect();
+    let total = tasks.len();
+    let one = |index: usize| {
+        let (case, seed) = tasks[index - 1];
+        let dir = runs::run_dir(&opts.out_dir, case, seed);
+        let command = runs::command(case, seed, &dir);
+        if let Some(p) = progress {
+            p(&ProgressEvent::RunStarted {
+                case: &case.id,
+                seed,
+                index,
+                total,
+                command: &command,
+            });
         }
-    }
+        let done = opts.reuse && dir.join("summary.json").exists();
+        // after an interruption the remaining runs are read as they are on disk
+        let r = if opts.report_only || crate::interrupt::requested() {
+            let mut r = runs::read_seed(case, seed, &opts.root, &opts.out_dir);
+            if r.summary.is_none() && r.records.is_empty() {
+                r.error = Some(if opts.report_only {
+                    format!(
+                        "not run (the report was written with --report-only; run it with `{command}`)"
+                    )
+                } else {
+                    format!(
+                        "not run (the validation was interrupted before it; run it with `{command}`)"
+                    )
+                });
+            }
+            r
+        } else if done {
+            runs::read_seed(case, seed, &opts.root, &opts.out_dir)
+        } else {
+            runs::run_seed(case, seed, &opts.root, &opts.out_dir, progress)
+        };
+        if let Some(p) = progress {
+            p(&ProgressEvent::RunFinished {
+                case: &case.id,
+                seed,
+                index,
+                total,
+                status: &r.status(),
+            });
+        }
+        r
+    };
+    let all = run_all(total, opts.jobs, &one)?;
     // the figures go next to the report (committed with it; the run folders are not)
     let figures_dir = opts
         .report_path
@@ -390,6 +421,60 @@ pub fn run_cases(
     report.revision = revision;
     report::write(&opts.report_path, &report)?;
     Ok(report)
+}
+
+/// Stack of a worker thread of parallel runs (the main thread's usual 8 MiB, twice).
+const WORKER_STACK_BYTES: usize = 16 << 20;
+
+/// `run(1)`, …, `run(total)` on `jobs` threads, each taking the next index when it is free (on
+/// the calling thread when `jobs` is 1); the results in index order.
+fn run_all<T: Send>(
+    total: usize,
+    jobs: usize,
+    run: &(dyn Fn(usize) -> T + Sync),
+) -> Result<Vec<T>, ValidateError> {
+    if jobs == 0 {
+        return Err(ValidateError::NoJobs);
+    }
+    if jobs == 1 || total <= 1 {
+        return Ok((1..=total).map(run).collect());
+    }
+    let next = std::sync::atomic::AtomicUsize::new(1);
+    let done: Vec<std::sync::Mutex<Option<T>>> =
+        (0..total).map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| -> Result<(), ValidateError> {
+        let mut workers = Vec::new();
+        for _ in 0..jobs.min(total) {
+            let worker = std::thread::Builder::new()
+                .stack_size(WORKER_STACK_BYTES)
+                .spawn_scoped(scope, || loop {
+                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    if k > total {
+                        break;
+                    }
+                    let r = run(k);
+                    if let Ok(mut slot) = done[k - 1].lock() {
+                        *slot = Some(r);
+                    }
+                })
+                .map_err(|source| ValidateError::Thread { source })?;
+            workers.push(worker);
+        }
+        for w in workers {
+            if w.join().is_err() {
+                return Err(ValidateError::WorkerPanicked);
+            }
+        }
+        Ok(())
+    })?;
+    done.into_iter()
+        .map(|m| {
+            m.into_inner()
+                .ok()
+                .flatten()
+                .ok_or(ValidateError::WorkerPanicked)
+        })
+        .collect()
 }
 
 /// `git describe --always --dirty` in `root` (provenance of the report; `None` without git).
