@@ -18,6 +18,7 @@ pub mod bosco;
 pub mod calibration;
 pub mod cases;
 pub mod check;
+pub mod cross_check;
 pub mod elastic;
 pub mod metrics;
 pub mod readback;
@@ -555,6 +556,20 @@ pub fn analyse(
                 }
                 checks.push(c);
             }
+        }
+    }
+    // the explicit cross-check against the implicit case of the same scenario (SPEC §6)
+    for case in cases.iter().filter(|c| c.explicit_cross_check()) {
+        let CaseKind::Calibration { table, .. } = &case.kind else {
+            continue;
+        };
+        let implicit = cases
+            .iter()
+            .find(|c| c.solver.is_none() && c.scenario == case.scenario && c.kind == case.kind);
+        if let Some(implicit) = implicit {
+            let (c, w) = cross_check::solver_checks(&table.section(), &of(implicit), &of(case));
+            checks.extend(c);
+            whys.extend(w);
         }
     }
     if sizes.len() > 1 {
