@@ -42,9 +42,11 @@ fn the_explicit_case_runs_the_tension_block_with_the_explicit_solver() {
     assert_eq!(implicit.scenario, c.scenario);
     assert!(!implicit.explicit_cross_check());
     assert!(!command(&implicit, 1, Path::new("d")).contains("--solver"));
-    // in the full validation, not in the quick one
+    // in the full validation and, beside its implicit case, in the quick one
     assert!(full_cases().iter().any(|f| f == c));
-    assert!(quick_cases().iter().all(|q| !q.explicit_cross_check()));
+    let quick = quick_cases();
+    assert!(quick.contains(c));
+    assert!(quick.contains(&implicit));
 }
 
 #[test]

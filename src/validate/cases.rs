@@ -233,11 +233,23 @@ pub fn full_cases() -> Vec<Case> {
     cases
 }
 
-/// The quick subset (run with one seed): the Table 1 tension block only. A Bosco beam takes
-/// longer than the five minutes the quick run is meant for on a shared two-core machine.
+/// The quick subset (run with one seed): the Table 1 tension block by both solvers (E, ν, σ_t,
+/// G_t and SPEC §6's cross-check) and the Bosco beams AE0, AE5, AE8 with K = 0.001 and AE5 with
+/// K = 5 (Table 2
+/// peaks, the plain, the brittle and the ductile reinforced response, K = 5 against K = 0.001):
+/// 73 s alone on one core, 43 s with `--jobs 2`, measured at e322e04 (the shear beams take
+/// 6 min and more each).
 pub fn quick_cases() -> Vec<Case> {
-    calibration_cases()
+    const QUICK: [&str; 6] = [
+        "table1_tension",
+        "table1_tension_explicit",
+        "ae0",
+        "ae5",
+        "ae8",
+        "ae5_k5",
+    ];
+    full_cases()
         .into_iter()
-        .filter(|c| c.id == "table1_tension")
+        .filter(|c| QUICK.contains(&c.id.as_str()))
         .collect()
 }
