@@ -98,6 +98,7 @@ fn synthetic() -> ValidationReport {
                 1,
             )),
         }],
+        summary_figures: vec![],
         report_path: PathBuf::from("/r/validation/report.md"),
         wall_s: 30.0,
         revision: Some("abc1234-dirty".into()),

@@ -335,6 +335,18 @@ impl Axes {
 
     /// Frame, light grid, ticks with labels, and the axis labels.
     pub fn draw(&self, svg: &mut Svg, x_label: &str, y_label: &str) {
+        let dx = decimals_for(self.x[2]);
+        self.draw_with(svg, x_label, y_label, &|v| fixed(v, dx));
+    }
+
+    /// As [`Axes::draw`], the x ticks labelled by `x_tick` (categories on integer ticks).
+    pub fn draw_with(
+        &self,
+        svg: &mut Svg,
+        x_label: &str,
+        y_label: &str,
+        x_tick: &dyn Fn(f64) -> String,
+    ) {
         let [l, t, w, h] = self.frame;
         let fs = 13.0;
         svg.open_group("stroke=\"#e3e3e3\" stroke-width=\"1\"");
@@ -367,7 +379,7 @@ impl Axes {
             h,
             "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"",
         );
-        let (dx, dy) = (decimals_for(self.x[2]), decimals_for(self.y[2]));
+        let dy = decimals_for(self.y[2]);
         svg.open_group("stroke=\"black\" stroke-width=\"1.2\"");
         for &v in &xt {
             let p = self.map([v, self.y[0]]);
@@ -380,7 +392,7 @@ impl Axes {
         svg.close_group();
         for &v in &xt {
             let p = self.map([v, self.y[0]]);
-            svg.text([p[0], t + h + 20.0], fs, Anchor::Middle, &fixed(v, dx), "");
+            svg.text([p[0], t + h + 20.0], fs, Anchor::Middle, &x_tick(v), "");
         }
         for &v in &yt {
             let p = self.map([self.x[0], v]);

@@ -26,6 +26,7 @@ pub mod reference;
 pub mod report;
 pub mod runs;
 pub mod shear;
+pub mod summary_figures;
 
 use crate::record::StepRecord;
 use cases::{Case, CaseKind};
@@ -253,6 +254,15 @@ pub struct Figure {
     pub cracks: Option<(PathBuf, u64)>,
 }
 
+/// A figure across the cases of a report section (the Table 2 peaks, the size effect).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SummaryFigure {
+    pub section: String,
+    pub path: PathBuf,
+    /// The figure's alt text in the report.
+    pub caption: String,
+}
+
 /// Everything the validation found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValidationReport {
@@ -263,6 +273,8 @@ pub struct ValidationReport {
     pub whys: Vec<Why>,
     pub runs: Vec<RunRow>,
     pub figures: Vec<Figure>,
+    /// Figures across the cases of a section ([`summary_figures`]), shown after its table.
+    pub summary_figures: Vec<SummaryFigure>,
     pub report_path: PathBuf,
     pub wall_s: f64,
     /// `git describe --always --dirty` of the working tree the validation ran in, if known.
@@ -587,6 +599,7 @@ pub fn analyse(
             checks.push(c);
         }
     }
+    let summary_figures = write_summary_figures(cases, all, refs, figures_dir)?;
     Ok(ValidationReport {
         quick: false,
         seeds: Vec::new(),
@@ -595,10 +608,45 @@ pub fn analyse(
         whys,
         runs: all.iter().map(RunRow::of).collect(),
         figures,
+        summary_figures,
         report_path: PathBuf::new(),
         wall_s: 0.0,
         revision: None,
     })
+}
+
+/// Write the figures across cases into `dir`: `table2_peaks.svg` when there are Bosco cases,
+/// `size_effect.svg` when there are two or more Bažant–Kazemi depths.
+fn write_summary_figures(
+    cases: &[Case],
+    all: &[SeedRun],
+    refs: &References,
+    dir: &Path,
+) -> Result<Vec<SummaryFigure>, ValidateError> {
+    let mut out = Vec::new();
+    let columns = summary_figures::peak_columns(cases, all, refs);
+    if !columns.is_empty() {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let path = dir.join("table2_peaks.svg");
+        std::fs::write(&path, summary_figures::peaks_svg(&columns)).map_err(io(&path))?;
+        out.push(SummaryFigure {
+            section: bosco::SECTION.to_string(),
+            path,
+            caption: "peak loads of every beam, bond and seed against Table 2".to_string(),
+        });
+    }
+    let sizes = summary_figures::size_points(cases, all, refs);
+    if sizes.len() > 1 {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let path = dir.join("size_effect.svg");
+        std::fs::write(&path, summary_figures::size_effect_svg(&sizes)).map_err(io(&path))?;
+        out.push(SummaryFigure {
+            section: shear::SECTION.to_string(),
+            path,
+            caption: "nominal shear strength against depth".to_string(),
+        });
+    }
+    Ok(out)
 }
 
 /// Write the overlay of the seeds of a case and find the crack picture of its first seed.

@@ -176,6 +176,7 @@ fn sections(r: &ValidationReport) -> Vec<String> {
         .iter()
         .map(|c| &c.section)
         .chain(r.figures.iter().map(|f| &f.section))
+        .chain(r.summary_figures.iter().map(|f| &f.section))
     {
         if !out.contains(s) {
             out.push(s.clone());
@@ -270,6 +271,13 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
                 s.push_str(&check_row(c));
             }
             s.push('\n');
+        }
+        for f in r.summary_figures.iter().filter(|f| f.section == sec) {
+            s.push_str(&format!(
+                "![{}]({})\n\n",
+                f.caption,
+                relative_path(report_dir, &f.path)
+            ));
         }
         for f in r.figures.iter().filter(|f| f.section == sec) {
             if f.curves.is_none() && f.cracks.is_none() {
