@@ -134,6 +134,16 @@ fn the_report_marks_a_number_inside_its_target_pass_and_one_outside_miss() {
     );
     assert!(md.contains("QUICK"), "quick runs are labelled");
     assert!(md.contains("source tree `abc1234-dirty`"), "{md}");
+    // a short wall time in seconds, a long one in minutes
+    assert!(md.contains("= 1 runs, wall time 30 s."), "{md}");
+    let long = render(
+        &ValidationReport {
+            wall_s: 750.0,
+            ..synthetic()
+        },
+        Path::new("/r/validation"),
+    );
+    assert!(long.contains("wall time 12.5 min."), "{long}");
     assert!(
         md.contains("| 28 | `3aefc1f2e0-dirty` | `rcdem run"),
         "each run names the build that wrote it: {md}"
