@@ -92,10 +92,11 @@ enum Command {
     },
     /// Run the validation cases (each with two seeds) and write validation/report.md.
     Validate {
-        /// A subset that runs in a few minutes.
+        /// A subset with seed 1 (the tension block by both solvers, AE0, AE5, AE8, AE5 K = 5; about
+        /// a minute), into validation/quick/.
         #[arg(long)]
         quick: bool,
-        /// Folder of the runs (default validation/runs).
+        /// Folder of the runs (default validation/runs; validation/quick/runs with --quick).
         #[arg(long)]
         out: Option<PathBuf>,
         /// Reuse runs already in the output folder.
