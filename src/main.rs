@@ -106,7 +106,12 @@ enum Command {
         /// reported as not run, with the command that runs them).
         #[arg(long)]
         report_only: bool,
-        /// The report (default validation/report.md; validation/quick/report.md with --quick).
+        /// Run only this case (repeatable; e.g. `--case ae5 --case ae5_k5`): the report still
+        /// covers every case, the others read from the runs in the output folder.
+        #[arg(long = "case", value_name = "ID")]
+        cases: Vec<String>,
+        /// The report (default validation/report.md; validation/quick/report.md with --quick;
+        /// OUT/report.md with --out).
         #[arg(long)]
         report: Option<PathBuf>,
         /// Runs at a time, each on one thread (at least 1; the runs and the report are the same
@@ -324,6 +329,7 @@ fn dispatch(cli: Cli) -> Result<()> {
             out,
             reuse,
             report_only,
+            cases,
             report,
             jobs,
             quiet,
@@ -332,6 +338,7 @@ fn dispatch(cli: Cli) -> Result<()> {
             out,
             reuse,
             report_only,
+            cases,
             report,
             jobs,
             quiet,
@@ -396,6 +403,7 @@ struct ValidateArgs {
     out: Option<PathBuf>,
     reuse: bool,
     report_only: bool,
+    cases: Vec<String>,
     report: Option<PathBuf>,
     jobs: usize,
     quiet: bool,
@@ -410,10 +418,13 @@ fn validate(a: ValidateArgs) -> Result<()> {
     let mut opts = rcdem::validate::ValidateOptions {
         reuse: a.reuse,
         report_only: a.report_only,
+        only: a.cases,
         jobs: a.jobs,
         ..base
     };
     if let Some(o) = a.out {
+        // the report beside the runs, so that runs elsewhere never replace the committed report
+        opts.report_path = o.join("report.md");
         opts.out_dir = o;
     }
     if let Some(r) = a.report {

@@ -332,6 +332,17 @@ fn bad_flags_and_an_unwritable_out_are_named() {
         ),
         (
             vec![
+                "validate".into(),
+                "--report-only".into(),
+                "--case".into(),
+                "ae55".into(),
+                "--out".into(),
+                file.join("v").into(),
+            ],
+            "--case ae55: no such validation case; the cases are table1_tension, ",
+        ),
+        (
+            vec![
                 "run".into(),
                 beam.into(),
                 "--max-deflection-mm".into(),
@@ -347,5 +358,33 @@ fn bad_flags_and_an_unwritable_out_are_named() {
         assert!(err.contains(expected), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `rcdem validate --case ID --out DIR`: only the named case runs, the report goes beside the
+/// runs (not over validation/report.md) and names the cases that did not run with their
+/// commands.
+#[test]
+fn validate_runs_only_the_named_case_and_reports_beside_the_runs() {
+    let dir = std::env::temp_dir().join(format!("rcdem-cli-validate-case-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let committed = std::fs::read_to_string("validation/report.md").ok();
+    let o = rcdem()
+        .args(["validate", "--quick", "--quiet", "--case", "table1_tension", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("table1_tension/seed1/summary.json").exists());
+    assert!(!dir.join("ae0").exists(), "a case not named was run");
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("σ_t = P_max / (b t)"), "{md}");
+    assert!(
+        md.contains("not run (this validation ran only the cases table1_tension; run it with `rcdem run scenarios/bosco_1990/ae0.toml"),
+        "{md}"
+    );
+    assert!(dir.join("figures/table1_tension_curves.svg").exists());
+    // the committed report is untouched
+    assert_eq!(std::fs::read_to_string("validation/report.md").ok(), committed);
     let _ = std::fs::remove_dir_all(&dir);
 }

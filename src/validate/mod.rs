@@ -51,6 +51,8 @@ pub enum ValidateError {
     NoSeeds,
     #[error("no cases to run")]
     NoCases,
+    #[error("--case {id}: no such validation case; the cases are {known}")]
+    UnknownCase { id: String, known: String },
     #[error("jobs = 0: at least one run at a time")]
     NoJobs,
     #[error("could not start a worker thread for the runs")]
@@ -118,6 +120,9 @@ pub struct ValidateOptions {
     pub reuse: bool,
     /// Run nothing: write the report from the runs on disk, a missing run reported as not run.
     pub report_only: bool,
+    /// Run only these cases (ids of the validation's cases); the report still covers every
+    /// case, the others read from the runs on disk as with `report_only` (empty: run all).
+    pub only: Vec<String>,
     /// Runs at a time (default 1; at least 1). Each run is one thread and independent of the
     /// others, so the runs and the report are the same bit for bit whatever the number.
     pub jobs: usize,
@@ -153,6 +158,7 @@ impl Default for ValidateOptions {
             reference_dir: reference::default_dir(),
             reuse: false,
             report_only: false,
+            only: Vec::new(),
             jobs: 1,
             progress: None,
         }
@@ -170,6 +176,7 @@ impl std::fmt::Debug for ValidateOptions {
             .field("reference_dir", &self.reference_dir)
             .field("reuse", &self.reuse)
             .field("report_only", &self.report_only)
+            .field("only", &self.only)
             .field("jobs", &self.jobs)
             .field("progress", &self.progress.is_some())
             .finish()
@@ -339,6 +346,20 @@ pub fn run(opts: &ValidateOptions) -> Result<ValidationReport, ValidateError> {
     } else {
         cases::full_cases()
     };
+    if let Some(id) = opts
+        .only
+        .iter()
+        .find(|id| !cases.iter().any(|c| &c.id == *id))
+    {
+        return Err(ValidateError::UnknownCase {
+            id: id.clone(),
+            known: cases
+                .iter()
+                .map(|c| c.id.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        });
+    }
     run_cases(opts, &cases)
 }
 
@@ -388,13 +409,20 @@ pub fn run_cases(
             });
         }
         let done = opts.reuse && dir.join("summary.json").exists();
-        // after an interruption the remaining runs are read as they are on disk
-        let r = if opts.report_only || crate::interrupt::requested() {
+        // after an interruption the remaining runs are read as they are on disk, and so are
+        // the cases that `only` does not name
+        let skipped = !opts.only.is_empty() && !opts.only.contains(&case.id);
+        let r = if opts.report_only || skipped || crate::interrupt::requested() {
             let mut r = runs::read_seed(case, seed, &opts.root, &opts.out_dir);
             if r.summary.is_none() && r.records.is_empty() {
                 r.error = Some(if opts.report_only {
                     format!(
                         "not run (the report was written with --report-only; run it with `{command}`)"
+                    )
+                } else if skipped {
+                    format!(
+                        "not run (this validation ran only the cases {}; run it with `{command}`)",
+                        opts.only.join(", ")
                     )
                 } else {
                     format!(
