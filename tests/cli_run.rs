@@ -370,7 +370,14 @@ fn validate_runs_only_the_named_case_and_reports_beside_the_runs() {
     let _ = std::fs::remove_dir_all(&dir);
     let committed = std::fs::read_to_string("validation/report.md").ok();
     let o = rcdem()
-        .args(["validate", "--quick", "--quiet", "--case", "table1_tension", "--out"])
+        .args([
+            "validate",
+            "--quick",
+            "--quiet",
+            "--case",
+            "table1_tension",
+            "--out",
+        ])
         .arg(&dir)
         .output()
         .unwrap();
@@ -385,6 +392,9 @@ fn validate_runs_only_the_named_case_and_reports_beside_the_runs() {
     );
     assert!(dir.join("figures/table1_tension_curves.svg").exists());
     // the committed report is untouched
-    assert_eq!(std::fs::read_to_string("validation/report.md").ok(), committed);
+    assert_eq!(
+        std::fs::read_to_string("validation/report.md").ok(),
+        committed
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -109,6 +109,12 @@ fn the_size_points_are_the_nominal_strengths_by_depth() {
     let m0 = 0.5 * (v(5.8, 40.64) + v(6.0, 40.64));
     assert!(svg.contains(&format!(">{m0:.2}</text>")), "{svg}");
     assert!(svg.contains("LEFM"), "{svg}");
+    // two falling means: the size effect law through them, named with its d₀
+    let law = rcdem::validate::size_effect::fit(&[(40.64, m0), (60.96, v(8.0, 60.96))]).unwrap();
+    assert!(
+        svg.contains(&format!("size effect law, d₀ = {:.1} mm", law.d0_mm)),
+        "{svg}"
+    );
     // a single depth has no trend to draw, but still a figure
     let one = size_effect_svg(&[SizePoint {
         d_mm: 40.64,

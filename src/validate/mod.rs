@@ -26,6 +26,7 @@ pub mod reference;
 pub mod report;
 pub mod runs;
 pub mod shear;
+pub mod size_effect;
 pub mod summary_figures;
 
 use crate::record::StepRecord;

@@ -544,5 +544,54 @@ pub fn size_checks(v: &[(f64, Option<f64>)], commands: &[String]) -> Vec<Check> 
             .with_commands(commands.to_vec()),
         );
     }
+    out.push(size_law_check(v, commands));
     out
+}
+
+/// Bažant's size effect law fitted to the mean strengths ([`super::size_effect`]): the
+/// transitional size d₀ (information), with B f_t, each beam's brittleness number and the
+/// law's strength against the measured one in the detail.
+pub fn size_law_check(v: &[(f64, Option<f64>)], commands: &[String]) -> Check {
+    let pts: Vec<(f64, f64)> = v.iter().filter_map(|&(d, m)| m.map(|m| (d, m))).collect();
+    let fit = super::size_effect::fit(&pts);
+    let (m, detail) = match fit {
+        Some(f) if pts.len() == v.len() => {
+            let each: Vec<String> = pts
+                .iter()
+                .map(|&(d, m)| {
+                    format!(
+                        "d = {d} mm: β = d/d₀ = {:.2}, v = {m:.3} MPa, the law {:.3} MPa",
+                        f.beta(d),
+                        f.v(d)
+                    )
+                })
+                .collect();
+            (
+                Measured::Value(f.d0_mm),
+                format!("B f_t = {:.3} MPa; {}", f.b_ft_mpa, each.join("; ")),
+            )
+        }
+        Some(_) => (
+            Measured::Missing("not every depth has a mean nominal strength".to_string()),
+            String::new(),
+        ),
+        None => (
+            Measured::Missing(format!(
+                "no size effect law through {} point(s): v must fall with d, no faster than d^(-1/2)",
+                pts.len()
+            )),
+            String::new(),
+        ),
+    };
+    Check::new(
+        SECTION,
+        "size effect law v = B f_t / √(1 + d/d₀) (Bažant 1984), least squares on 1/v²: d₀",
+        "mm",
+        Target::Info,
+        "β = d/d₀ places a beam between strength theory (β ≪ 1) and LEFM (β ≫ 1); Bažant & Kazemi (1991) \
+         fit their tests with this law",
+        m,
+    )
+    .with_detail(detail)
+    .with_commands(commands.to_vec())
 }

@@ -1,8 +1,8 @@
 //! The report's figures across cases: the Bosco peak loads against Table 2 (every beam, both
 //! bonds, every seed, the paper's model and the experiment) and the Bažant–Kazemi nominal shear
-//! strength against the depth (every seed, the mean, the Bažant–Sun estimate, and the two
-//! limits of size-effect theory through the smallest beam: no size effect and LEFM's
-//! `v ∝ d^(−1/2)`).
+//! strength against the depth (every seed, the mean, Bažant's size effect law fitted to the
+//! means, the Bažant–Sun estimate, and the two limits of size-effect theory through the
+//! smallest beam: no size effect and LEFM's `v ∝ d^(−1/2)`).
 //!
 //! The data come from the same functions as the report's rows (`bosco::peak_of`,
 //! `shear::nominal_shear_mpa`), so a point in a figure is a number of a table.
@@ -331,6 +331,25 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
             &format!("stroke=\"{GREY}\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\""),
         );
     }
+    // Bažant's size effect law through the means (when they describe one)
+    let means_dv: Vec<(f64, f64)> = points
+        .iter()
+        .filter_map(|p| mean(&p.seeds).map(|m| (p.d_mm, m)))
+        .collect();
+    let law = super::size_effect::fit(&means_dv);
+    if let (Some(f), Some(&(d0, _))) = (law, means_dv.first()) {
+        let lo = 0.5 * d0;
+        let curve: Vec<[f64; 2]> = (0..=60)
+            .map(|k| lo + (ax.x[1] - lo) * k as f64 / 60.0)
+            .map(|d| ax.map([d, f.v(d)]))
+            .collect();
+        doc.polyline(
+            &curve,
+            &format!(
+                "fill=\"none\" stroke=\"{BLUE}\" stroke-width=\"1.2\" stroke-dasharray=\"8 3 2 3\""
+            ),
+        );
+    }
     let est: Vec<[f64; 2]> = points
         .iter()
         .filter_map(|p| p.estimate_mpa.map(|v| ax.map([p.d_mm, v])))
@@ -377,7 +396,10 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
         "Legend",
         "font-weight=\"bold\"",
     );
-    let rows: [(&Sample, &str); 5] = [
+    let law_text = law.map_or("size effect law (no fit)".to_string(), |f| {
+        format!("size effect law, d₀ = {:.1} mm", f.d0_mm)
+    });
+    let rows: [(&Sample, &str); 6] = [
         (&|d, c| marker(d, c, Marker::Dot, BLUE), "rcdem, a seed"),
         (
             &|d, c| {
@@ -388,6 +410,16 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
                 )
             },
             "rcdem, mean over the seeds",
+        ),
+        (
+            &|d, c| {
+                d.line(
+                    [c[0] - 10.0, c[1]],
+                    [c[0] + 10.0, c[1]],
+                    &format!("stroke=\"{BLUE}\" stroke-width=\"1.2\" stroke-dasharray=\"8 3 2 3\""),
+                )
+            },
+            &law_text,
         ),
         (
             &|d, c| marker(d, c, Marker::Square, GREY),
