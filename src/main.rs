@@ -437,8 +437,9 @@ fn validate(a: ValidateArgs) -> Result<()> {
     bars.finish();
     let report = result.context("validation")?;
     say!(
-        "wrote {} ({} runs, {:.0} s)",
+        "wrote {} and its checks as {} ({} runs, {:.0} s)",
         report.report_path.display(),
+        report.report_path.with_extension("csv").display(),
         report.runs.len(),
         report.wall_s
     );

@@ -259,3 +259,64 @@ fn the_builds_of_the_runs_are_counted_most_frequent_first() {
     );
     assert!(builds_of(&[]).is_empty());
 }
+
+#[test]
+fn the_checks_csv_has_a_row_per_check_with_its_target_and_value() {
+    let r = synthetic();
+    let text = rcdem::validate::report::checks_csv(&r).unwrap();
+    let mut rd = csv::Reader::from_reader(text.as_bytes());
+    let head: Vec<String> = rd.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(
+        head,
+        [
+            "section",
+            "quantity",
+            "unit",
+            "verdict",
+            "measured",
+            "no_data",
+            "target",
+            "reference",
+            "tolerance",
+            "lower",
+            "upper",
+            "target_source",
+            "detail",
+            "commands"
+        ]
+    );
+    let rows: Vec<csv::StringRecord> = rd.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), r.checks.len());
+    for (row, c) in rows.iter().zip(&r.checks) {
+        assert_eq!(&row[1], c.quantity);
+        assert_eq!(&row[3], c.verdict.label());
+        match &c.measured {
+            Measured::Value(v) => {
+                assert_eq!(row[4].parse::<f64>().unwrap(), *v);
+                assert!(row[5].is_empty());
+            }
+            Measured::Missing(why) => {
+                assert!(row[4].is_empty());
+                assert_eq!(&row[5], why);
+            }
+        }
+        if let Target::Within {
+            reference,
+            tolerance,
+        } = c.target
+        {
+            assert_eq!(&row[6], "within");
+            assert_eq!(row[7].parse::<f64>().unwrap(), reference);
+            assert_eq!(row[8].parse::<f64>().unwrap(), tolerance);
+        }
+        assert_eq!(&row[13], c.commands.join(" ; "));
+    }
+    // written beside the report
+    let dir = std::env::temp_dir().join(format!("rcdem-checks-csv-{}", std::process::id()));
+    rcdem::validate::report::write(&dir.join("report.md"), &r).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(dir.join("report.csv")).unwrap(),
+        text
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -353,7 +353,68 @@ pub fn render(r: &ValidationReport, report_dir: &Path) -> String {
     s
 }
 
-/// Write the report to `path` (its directory is created).
+/// The checks as CSV, a row per check, for Python and spreadsheets: `section, quantity, unit,
+/// verdict, measured` (empty when not measured), `no_data` (why not), the target as `target`
+/// (`within`, `below`, `at_least`, `between`, `info`) with `reference, tolerance, lower, upper`
+/// (those that apply), `target_source, detail, commands` (joined by ` ; `).
+pub fn checks_csv(r: &ValidationReport) -> Result<String, csv::Error> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "section",
+        "quantity",
+        "unit",
+        "verdict",
+        "measured",
+        "no_data",
+        "target",
+        "reference",
+        "tolerance",
+        "lower",
+        "upper",
+        "target_source",
+        "detail",
+        "commands",
+    ])?;
+    let num = |v: f64| format!("{v}");
+    for c in &r.checks {
+        let (measured, no_data) = match &c.measured {
+            Measured::Value(v) => (num(*v), String::new()),
+            Measured::Missing(why) => (String::new(), why.clone()),
+        };
+        let none = String::new;
+        let (kind, reference, tolerance, lower, upper) = match c.target {
+            Target::Within {
+                reference,
+                tolerance,
+            } => ("within", num(reference), num(tolerance), none(), none()),
+            Target::Below(b) => ("below", none(), none(), none(), num(b)),
+            Target::AtLeast(b) => ("at_least", none(), none(), num(b), none()),
+            Target::Between(lo, hi) => ("between", none(), none(), num(lo), num(hi)),
+            Target::Info => ("info", none(), none(), none(), none()),
+        };
+        w.write_record([
+            c.section.as_str(),
+            &c.quantity,
+            &c.unit,
+            c.verdict.label(),
+            &measured,
+            &no_data,
+            kind,
+            &reference,
+            &tolerance,
+            &lower,
+            &upper,
+            &c.target_source,
+            &c.detail,
+            &c.commands.join(" ; "),
+        ])?;
+    }
+    let bytes = w.into_inner().map_err(|e| e.into_error())?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// Write the report to `path` (its directory is created), and its checks as CSV beside it
+/// (`path` with the extension `csv`, [`checks_csv`]).
 pub fn write(path: &Path, r: &ValidationReport) -> Result<(), ValidateError> {
     let dir = path
         .parent()
@@ -365,6 +426,15 @@ pub fn write(path: &Path, r: &ValidationReport) -> Result<(), ValidateError> {
     })?;
     std::fs::write(path, render(r, dir)).map_err(|source| ValidateError::Io {
         path: path.to_path_buf(),
+        source,
+    })?;
+    let table = path.with_extension("csv");
+    let text = checks_csv(r).map_err(|e| ValidateError::Io {
+        path: table.clone(),
+        source: std::io::Error::other(e),
+    })?;
+    std::fs::write(&table, text).map_err(|source| ValidateError::Io {
+        path: table.clone(),
         source,
     })
 }
