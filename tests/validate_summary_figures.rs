@@ -154,5 +154,8 @@ fn analyse_writes_both_figures_into_their_sections() {
     // one depth: no size figure
     let r = analyse(&cases[..2], &runs[..2], &refs(), &figures).unwrap();
     assert_eq!(r.summary_figures.len(), 1);
+    // two depths, one without a run through its peak: no size figure either
+    let r = analyse(&cases, &runs[..2], &refs(), &figures).unwrap();
+    assert_eq!(r.summary_figures.len(), 1);
     let _ = std::fs::remove_dir_all(&dir);
 }

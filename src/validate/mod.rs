@@ -645,7 +645,7 @@ pub fn analyse(
 }
 
 /// Write the figures across cases into `dir`: `table2_peaks.svg` when there are Bosco cases,
-/// `size_effect.svg` when there are two or more Bažant–Kazemi depths.
+/// `size_effect.svg` when two or more Bažant–Kazemi depths have a seed through its peak.
 fn write_summary_figures(
     cases: &[Case],
     all: &[SeedRun],
@@ -665,7 +665,7 @@ fn write_summary_figures(
         });
     }
     let sizes = summary_figures::size_points(cases, all, refs);
-    if sizes.len() > 1 {
+    if sizes.iter().filter(|p| !p.seeds.is_empty()).count() > 1 {
         std::fs::create_dir_all(dir).map_err(io(dir))?;
         let path = dir.join("size_effect.svg");
         std::fs::write(&path, summary_figures::size_effect_svg(&sizes)).map_err(io(&path))?;
