@@ -114,8 +114,8 @@ enum Command {
         /// OUT/report.md with --out).
         #[arg(long)]
         report: Option<PathBuf>,
-        /// Runs at a time, each on one thread (at least 1; the runs and the report are the same
-        /// whatever the number).
+        /// Runs at a time, each on one thread (at least 1; the runs and the report's checks are
+        /// the same whatever the number).
         #[arg(long, default_value_t = 1, value_parser = threads_arg, allow_negative_numbers = true)]
         jobs: usize,
         /// No progress bars.

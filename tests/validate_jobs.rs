@@ -117,3 +117,39 @@ fn runs_two_at_a_time_give_the_runs_and_the_report_of_one_at_a_time() {
     assert!(e.to_string().contains("jobs = 0"), "{e}");
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// A run that panics on a worker thread ends the validation with an error (no report), and the
+/// other workers take no new runs after it, as one thread would stop at the panic.
+#[test]
+fn a_panicking_run_stops_the_others_taking_runs_and_is_an_error() {
+    let tmp = std::env::temp_dir().join(format!("rcdem-validate-panic-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let cases = [block("small", "tests/data/validate_tension_small.toml")];
+    let started = std::sync::Arc::new(Mutex::new(Vec::new()));
+    let seen = started.clone();
+    let opts = ValidateOptions {
+        out_dir: tmp.join("runs"),
+        report_path: tmp.join("report.md"),
+        seeds: vec![1, 2, 3, 4, 5, 6],
+        jobs: 2,
+        progress: Some(Box::new(move |e| {
+            if let ProgressEvent::RunStarted { index, .. } = e {
+                seen.lock().unwrap().push(*index);
+                if *index == 1 {
+                    panic!("a run that panics");
+                }
+            }
+        })),
+        ..ValidateOptions::default()
+    };
+    let e = run_cases(&opts, &cases).unwrap_err();
+    assert!(e.to_string().contains("panicked"), "{e}");
+    assert!(!tmp.join("report.md").exists());
+    // run 1 panicked at its start; the other worker finishes the run it holds and stops
+    let started = started.lock().unwrap().clone();
+    assert!(
+        started.len() < 6,
+        "every run started after the panic: {started:?}"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}

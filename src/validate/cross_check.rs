@@ -131,15 +131,19 @@ pub fn solver_checks(
                 ))
             })
             .collect();
+        let same_network = if k_check.verdict == super::check::Verdict::Pass {
+            " the stiffness row shows the same elastic network."
+        } else {
+            ""
+        };
         whys.push(Why::new(
             &p_check,
             &format!(
-                "The two solvers share the model, the laws and the packing; the stiffness row shows the \
-                 same elastic network. Before the peak the histories can only differ where the implicit \
+                "The two solvers share the model, the laws and the packing;{same_network} Before the peak the histories can only differ where the implicit \
                  path snaps back: the explicit plate cannot go back, so it crosses that branch in a \
                  dynamic jump whose damage (the contacts that break in the transient) is not the static \
-                 path's, and the two blocks carry the rest of the loading with different cracks. On the \
-                 Table 1 tension block the explicit peak is a property of that path, not of the explicit \
+                 path's, and the two blocks carry the rest of the loading with different cracks. On seed 1 \
+                 of the Table 1 tension block the explicit peak is a property of that path, not of the explicit \
                  solver's settings: a five times finer increment, ten halvings, a tolerance of 1e-5, local \
                  damping 0.95 or adaptive damping move it by less than 0.5 % (tests/explicit_tension_block.rs). {}",
                 notes.join("; ")

@@ -52,6 +52,8 @@ pub enum ValidateError {
     NoSeeds,
     #[error("no cases to run")]
     NoCases,
+    #[error("{path}: the report cannot be a .csv file (its checks are written beside it, as the report's name with the extension csv)")]
+    CsvReport { path: PathBuf },
     #[error("--case {id}: no such validation case; the cases are {known}")]
     UnknownCase { id: String, known: String },
     #[error("jobs = 0: at least one run at a time")]
@@ -125,7 +127,8 @@ pub struct ValidateOptions {
     /// case, the others read from the runs on disk as with `report_only` (empty: run all).
     pub only: Vec<String>,
     /// Runs at a time (default 1; at least 1). Each run is one thread and independent of the
-    /// others, so the runs and the report are the same bit for bit whatever the number.
+    /// others, so the runs and the report's checks are the same bit for bit whatever the number
+    /// (its times are not).
     pub jobs: usize,
     /// Called at the start and end of every run and after every step.
     pub progress: Option<Box<ProgressFn>>,
@@ -275,6 +278,9 @@ pub struct SummaryFigure {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValidationReport {
     pub quick: bool,
+    /// The cases this validation ran when it ran only some (`--case`); the others were read
+    /// from the runs on disk.
+    pub only: Vec<String>,
     pub seeds: Vec<u64>,
     pub cases: Vec<String>,
     pub checks: Vec<Check>,
@@ -327,13 +333,13 @@ impl std::fmt::Display for ValidationReport {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} validation: {} runs, {} PASS, {} MISS, {} NO DATA in {:.1} min; report {}",
+            "{} validation: {} runs, {} PASS, {} MISS, {} NO DATA in {}; report {}",
             if self.quick { "quick" } else { "full" },
             self.runs.len(),
             self.passed(),
             self.missed(),
             self.no_data(),
-            self.wall_s / 60.0,
+            report::duration(self.wall_s),
             self.report_path.display()
         )
     }
@@ -347,6 +353,24 @@ pub fn run(opts: &ValidateOptions) -> Result<ValidationReport, ValidateError> {
     } else {
         cases::full_cases()
     };
+    run_cases(opts, &cases)
+}
+
+/// Run the given cases with the seeds of `opts` (the first one only with `opts.quick`), compare
+/// with the references and write the report.
+pub fn run_cases(
+    opts: &ValidateOptions,
+    cases: &[Case],
+) -> Result<ValidationReport, ValidateError> {
+    let start = Instant::now();
+    if cases.is_empty() {
+        return Err(ValidateError::NoCases);
+    }
+    if report::is_csv(&opts.report_path) {
+        return Err(ValidateError::CsvReport {
+            path: opts.report_path.clone(),
+        });
+    }
     if let Some(id) = opts
         .only
         .iter()
@@ -361,19 +385,7 @@ pub fn run(opts: &ValidateOptions) -> Result<ValidationReport, ValidateError> {
                 .join(", "),
         });
     }
-    run_cases(opts, &cases)
-}
 
-/// Run the given cases with the seeds of `opts` (the first one only with `opts.quick`), compare
-/// with the references and write the report.
-pub fn run_cases(
-    opts: &ValidateOptions,
-    cases: &[Case],
-) -> Result<ValidationReport, ValidateError> {
-    let start = Instant::now();
-    if cases.is_empty() {
-        return Err(ValidateError::NoCases);
-    }
     let seeds: Vec<u64> = if opts.quick {
         opts.seeds.iter().take(1).copied().collect()
     } else {
@@ -457,6 +469,7 @@ pub fn run_cases(
         .join("figures");
     let mut report = analyse(cases, &all, &refs, &figures_dir)?;
     report.quick = opts.quick;
+    report.only = opts.only.clone();
     report.seeds = seeds;
     report.report_path = opts.report_path.clone();
     report.wall_s = start.elapsed().as_secs_f64();
@@ -481,34 +494,45 @@ fn run_all<T: Send>(
     if jobs == 1 || total <= 1 {
         return Ok((1..=total).map(run).collect());
     }
-    let next = std::sync::atomic::AtomicUsize::new(1);
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let next = AtomicUsize::new(1);
+    // a run that panics stops the others from taking new runs (as the panic would on one thread)
+    let panicked = AtomicBool::new(false);
     let done: Vec<std::sync::Mutex<Option<T>>> =
         (0..total).map(|_| std::sync::Mutex::new(None)).collect();
-    std::thread::scope(|scope| -> Result<(), ValidateError> {
-        let mut workers = Vec::new();
-        for _ in 0..jobs.min(total) {
-            let worker = std::thread::Builder::new()
-                .stack_size(WORKER_STACK_BYTES)
-                .spawn_scoped(scope, || loop {
-                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    if k > total {
-                        break;
-                    }
-                    let r = run(k);
-                    if let Ok(mut slot) = done[k - 1].lock() {
-                        *slot = Some(r);
-                    }
-                })
-                .map_err(|source| ValidateError::Thread { source })?;
-            workers.push(worker);
+    let worker = || loop {
+        if panicked.load(Ordering::Relaxed) {
+            break;
         }
-        for w in workers {
-            if w.join().is_err() {
-                return Err(ValidateError::WorkerPanicked);
+        let k = next.fetch_add(1, Ordering::Relaxed);
+        if k > total {
+            break;
+        }
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(k))) {
+            Ok(r) => {
+                if let Ok(mut slot) = done[k - 1].lock() {
+                    *slot = Some(r);
+                }
             }
+            Err(_) => {
+                panicked.store(true, Ordering::Relaxed);
+                break;
+            }
+        }
+    };
+    // every worker is joined when the scope ends, also after a failed spawn
+    std::thread::scope(|scope| -> Result<(), ValidateError> {
+        for _ in 0..jobs.min(total) {
+            std::thread::Builder::new()
+                .stack_size(WORKER_STACK_BYTES)
+                .spawn_scoped(scope, worker)
+                .map_err(|source| ValidateError::Thread { source })?;
         }
         Ok(())
     })?;
+    if panicked.load(Ordering::Relaxed) {
+        return Err(ValidateError::WorkerPanicked);
+    }
     done.into_iter()
         .map(|m| {
             m.into_inner()
@@ -631,6 +655,7 @@ pub fn analyse(
     let summary_figures = write_summary_figures(cases, all, refs, figures_dir)?;
     Ok(ValidationReport {
         quick: false,
+        only: Vec::new(),
         seeds: Vec::new(),
         cases: cases.iter().map(|c| c.id.clone()).collect(),
         checks,

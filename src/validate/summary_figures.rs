@@ -290,9 +290,10 @@ pub fn peaks_svg(columns: &[PeakColumn]) -> String {
     doc.finish()
 }
 
-/// The size-effect figure: `v` against `d`, every seed a dot and the means joined; the
-/// Bažant–Sun estimate as squares; through the smallest beam's mean the two limits of
-/// size-effect theory, no size effect (`v` constant) and LEFM (`v ∝ d^(−1/2)`).
+/// The size-effect figure: `v` against `d`, every seed a dot and the means joined; Bažant's
+/// size effect law fitted to the means when every depth has one; the Bažant–Sun estimate as
+/// squares; through the mean of the smallest depth that has one the two limits of size-effect
+/// theory, no size effect (`v` constant) and LEFM (`v ∝ d^(−1/2)`).
 pub fn size_effect_svg(points: &[SizePoint]) -> String {
     let (mut doc, frame, lx) = page(
         "Bažant–Kazemi (1991) four-point bending: size effect",
@@ -305,6 +306,21 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
     }
     let d_max = points.iter().map(|p| p.d_mm).fold(0.0, f64::max);
     pts.push([1.1 * d_max, 0.0]);
+    // Bažant's size effect law through the means, when every depth has one (as its report row)
+    let means_dv: Vec<(f64, f64)> = points
+        .iter()
+        .filter_map(|p| mean(&p.seeds).map(|m| (p.d_mm, m)))
+        .collect();
+    let law = if means_dv.len() == points.len() {
+        super::size_effect::fit(&means_dv)
+    } else {
+        None
+    };
+    // the law from the smallest depth to the right edge, inside the axes
+    let law_from = means_dv.first().map_or(0.0, |p| p.0);
+    if let Some(f) = law {
+        pts.push([law_from, f.v(law_from)]);
+    }
     let ax = Axes::fit(frame, &pts);
     ax.draw(&mut doc, "Depth d (mm)", "v (MPa)");
     let first = points
@@ -331,14 +347,8 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
             &format!("stroke=\"{GREY}\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\""),
         );
     }
-    // Bažant's size effect law through the means (when they describe one)
-    let means_dv: Vec<(f64, f64)> = points
-        .iter()
-        .filter_map(|p| mean(&p.seeds).map(|m| (p.d_mm, m)))
-        .collect();
-    let law = super::size_effect::fit(&means_dv);
-    if let (Some(f), Some(&(d0, _))) = (law, means_dv.first()) {
-        let lo = 0.5 * d0;
+    if let Some(f) = law {
+        let lo = law_from;
         let curve: Vec<[f64; 2]> = (0..=60)
             .map(|k| lo + (ax.x[1] - lo) * k as f64 / 60.0)
             .map(|d| ax.map([d, f.v(d)]))
