@@ -92,7 +92,7 @@ enum Command {
     },
     /// Run the validation cases (each with two seeds) and write validation/report.md.
     Validate {
-        /// A subset with seed 1 (the tension block by both solvers, AE0, AE5, AE8, AE5 K = 5; about
+        /// A subset with seed 1 (the tension block and AE0 by both solvers, AE5, AE8, AE5 K = 5; about
         /// a minute), into validation/quick/.
         #[arg(long)]
         quick: bool,

@@ -108,12 +108,12 @@ fn rows(explicit_peaks: [f64; 2]) -> (Vec<rcdem::validate::check::Check>, Vec<St
     let checks: Vec<_> = r
         .checks
         .into_iter()
-        .filter(|c| c.quantity.starts_with("explicit / implicit"))
+        .filter(|c| c.quantity.contains("explicit / implicit"))
         .collect();
     let notes = r
         .whys
         .iter()
-        .filter(|w| w.quantity.starts_with("explicit / implicit"))
+        .filter(|w| w.quantity.contains("explicit / implicit"))
         .map(|w| w.text.clone())
         .collect();
     (checks, notes)
@@ -123,6 +123,10 @@ fn rows(explicit_peaks: [f64; 2]) -> (Vec<rcdem::validate::check::Check>, Vec<St
 fn peaks_within_three_percent_pass_and_a_seed_outside_misses_with_where_the_paths_part() {
     let (checks, notes) = rows([118.0, 123.0]);
     assert_eq!(checks.len(), 2);
+    assert_eq!(
+        checks[1].quantity,
+        "tension block: explicit / implicit peak load, same packing"
+    );
     // the same first step: stiffness ratio 1
     assert_eq!(checks[0].measured, Measured::Value(1.0));
     assert_eq!(checks[0].verdict, Verdict::Pass);
@@ -184,4 +188,48 @@ fn parting_without_snap_back_or_jump_says_so() {
     assert!(n.contains("no dynamic jump before its peak"), "{n}");
     assert!(!n.contains("jumps again"), "{n}");
     assert!(parting(&[], &exp).is_none());
+}
+
+/// The explicit AE0 beam (`explicit_beam_cases`) is checked against the implicit AE0 in the Bosco
+/// section, and adds no Table 2 rows and no column of the Table 2 figure of its own.
+#[test]
+fn the_explicit_beam_is_checked_against_its_implicit_beam_only() {
+    use rcdem::validate::cases::{bosco_cases, explicit_beam_cases};
+    let ae0 = bosco_cases().into_iter().find(|c| c.id == "ae0").unwrap();
+    let ex = explicit_beam_cases().remove(0);
+    assert_eq!(ex.id, "ae0_explicit");
+    assert!(full_cases().contains(&ex));
+    let cases = vec![ae0.clone(), ex.clone()];
+    let mut runs = Vec::new();
+    for seed in [1u64, 2] {
+        runs.push(seed_run(&ae0, seed, implicit_curve(120.0)));
+        runs.push(seed_run(&ex, seed, explicit_curve(121.0)));
+    }
+    let refs = References::load(Path::new("validation/reference")).unwrap();
+    let dir = std::env::temp_dir().join(format!("rcdem-beam-cross-check-{}", std::process::id()));
+    let r = analyse(&cases, &runs, &refs, &dir).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let rows: Vec<_> = r
+        .checks
+        .iter()
+        .filter(|c| c.quantity.contains("explicit / implicit"))
+        .collect();
+    assert_eq!(rows.len(), 2, "{rows:#?}");
+    assert_eq!(
+        rows[1].quantity,
+        "AE0, K = 0.001: explicit / implicit peak load, same packing"
+    );
+    assert!(rows[1].section.starts_with("Bosco"), "{}", rows[1].section);
+    assert_eq!(rows[1].verdict, Verdict::Pass);
+    // the Table 2 rows once, from the implicit beam
+    let table2 = r
+        .checks
+        .iter()
+        .filter(|c| c.quantity == "AE0, K = 0.001: peak load vs the paper's model")
+        .count();
+    assert_eq!(table2, 1);
+    assert_eq!(
+        rcdem::validate::summary_figures::peak_columns(&cases, &runs, &refs).len(),
+        1
+    );
 }

@@ -175,6 +175,19 @@ pub fn explicit_cases() -> Vec<Case> {
         .collect()
 }
 
+/// The cross-check of a Bosco beam with the paper's own method: the plain beam AE0 and its seeds
+/// run by the explicit solver (SPEC §6, session 21): the paper's method on the paper's beam.
+pub fn explicit_beam_cases() -> Vec<Case> {
+    bosco_cases()
+        .into_iter()
+        .filter(|c| c.id == "ae0")
+        .map(|c| Case {
+            id: format!("{}_explicit", c.id),
+            ..c.with_solver(SolverKind::Explicit)
+        })
+        .collect()
+}
+
 /// The Bosco beams of Table 2: AE0–AE10 with K = 0.001 and AE4–AE10 with K = 5.
 pub fn bosco_cases() -> Vec<Case> {
     let mut cases = Vec::new();
@@ -229,24 +242,25 @@ pub fn full_cases() -> Vec<Case> {
     cases.extend(explicit_cases());
     cases.extend(platen_cases());
     cases.extend(bosco_cases());
+    cases.extend(explicit_beam_cases());
     cases.extend(shear_cases());
     cases
 }
 
 /// The quick subset (run with one seed): the Table 1 tension block by both solvers (E, ν, σ_t,
-/// G_t and SPEC §6's cross-check) and the Bosco beams AE0, AE5, AE8 with K = 0.001 and AE5 with
-/// K = 5 (Table 2
-/// peaks, the plain, the brittle and the ductile reinforced response, K = 5 against K = 0.001):
-/// 73 s alone on one core, 43 s with `--jobs 2`, measured at e322e04 (the shear beams take
-/// 6 min and more each).
+/// G_t and SPEC §6's cross-check), the Bosco beams AE0, AE5, AE8 with K = 0.001 and AE5 with
+/// K = 5 (Table 2 peaks, the plain, the brittle and the ductile reinforced response, K = 5
+/// against K = 0.001), and AE0 by the explicit solver: 60 s with `--jobs 2`, measured in session
+/// 21 (the shear beams take 6 min and more each).
 pub fn quick_cases() -> Vec<Case> {
-    const QUICK: [&str; 6] = [
+    const QUICK: [&str; 7] = [
         "table1_tension",
         "table1_tension_explicit",
         "ae0",
         "ae5",
         "ae8",
         "ae5_k5",
+        "ae0_explicit",
     ];
     full_cases()
         .into_iter()

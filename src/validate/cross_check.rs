@@ -63,9 +63,11 @@ fn peak_load(run: &SeedRun) -> Result<f64, String> {
 }
 
 /// The cross-check rows of one explicit case against the implicit case of the same scenario,
-/// in report section `section`, with a note where the peaks part by more than [`TOL_PEAK`].
+/// in report section `section`, named by `subject` (e.g. `tension block`), with a note where the
+/// peaks part by more than [`TOL_PEAK`].
 pub fn solver_checks(
     section: &str,
+    subject: &str,
     implicit: &[&SeedRun],
     explicit: &[&SeedRun],
 ) -> (Vec<Check>, Vec<Why>) {
@@ -81,7 +83,7 @@ pub fn solver_checks(
     let (m, d) = aggregate(&k, "", 4);
     let k_check = Check::new(
         section,
-        "explicit / implicit initial stiffness (first step), same packing",
+        &format!("{subject}: explicit / implicit initial stiffness (first step), same packing"),
         "",
         Target::Within {
             reference: 1.0,
@@ -97,7 +99,7 @@ pub fn solver_checks(
     let (m, d) = aggregate(&p, "", 4);
     let p_check = Check::new(
         section,
-        "explicit / implicit peak load, same packing",
+        &format!("{subject}: explicit / implicit peak load, same packing"),
         "",
         Target::Within {
             reference: 1.0,

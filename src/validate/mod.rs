@@ -584,7 +584,10 @@ pub fn analyse(
         let runs = of(case);
         let (c, w) = match &case.kind {
             CaseKind::Calibration { .. } => calibration::checks(case, &runs, refs),
+            // a beam of the explicit cross-check: only its rows against the implicit case
+            CaseKind::Bosco { .. } if case.explicit_cross_check() => (Vec::new(), Vec::new()),
             CaseKind::Bosco { .. } => bosco::case_checks(case, &runs, refs),
+            CaseKind::Shear { .. } if case.explicit_cross_check() => (Vec::new(), Vec::new()),
             CaseKind::Shear { d_mm } => {
                 let (c, w, v) = shear::case_checks(case, &runs, refs);
                 sizes.push((
@@ -602,10 +605,13 @@ pub fn analyse(
     // K = 5 against K = 0.001, per Table 2 label with both
     for case in cases {
         if let CaseKind::Bosco { label, k } = &case.kind {
-            if *k != cases::K_HIGH {
+            if *k != cases::K_HIGH || case.solver.is_some() {
                 continue;
             }
-            let low = cases.iter().find(|c| matches!(&c.kind, CaseKind::Bosco { label: l, k } if l == label && *k == cases::K_LOW));
+            let low = cases.iter().find(|c| {
+                c.solver.is_none()
+                    && matches!(&c.kind, CaseKind::Bosco { label: l, k } if l == label && *k == cases::K_LOW)
+            });
             if let Some(low) = low {
                 let c = bosco::bond_comparison(label, &of(low), &of(case));
                 if !matches!(c.verdict, Verdict::Pass) {
@@ -625,14 +631,24 @@ pub fn analyse(
     }
     // the explicit cross-check against the implicit case of the same scenario (SPEC §6)
     for case in cases.iter().filter(|c| c.explicit_cross_check()) {
-        let CaseKind::Calibration { table, .. } = &case.kind else {
-            continue;
+        let (section, subject) = match &case.kind {
+            CaseKind::Calibration { table, test, .. } => (
+                table.section(),
+                match test {
+                    cases::BlockTest::Tension => "tension block".to_string(),
+                    cases::BlockTest::Compression => "compression block".to_string(),
+                },
+            ),
+            CaseKind::Bosco { label, k } => {
+                (bosco::SECTION.to_string(), format!("{label}, K = {k}"))
+            }
+            CaseKind::Shear { d_mm } => (shear::SECTION.to_string(), format!("d = {d_mm} mm")),
         };
         let implicit = cases
             .iter()
             .find(|c| c.solver.is_none() && c.scenario == case.scenario && c.kind == case.kind);
         if let Some(implicit) = implicit {
-            let (c, w) = cross_check::solver_checks(&table.section(), &of(implicit), &of(case));
+            let (c, w) = cross_check::solver_checks(&section, &subject, &of(implicit), &of(case));
             checks.extend(c);
             whys.extend(w);
         }

@@ -41,10 +41,12 @@ fn mean(v: &[f64]) -> Option<f64> {
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
 }
 
-/// The Table 2 columns of `cases` (Bosco cases only), in the order of the cases.
+/// The Table 2 columns of `cases` (Bosco cases with their scenario's solver only), in the order
+/// of the cases.
 pub fn peak_columns(cases: &[Case], all: &[SeedRun], refs: &References) -> Vec<PeakColumn> {
     cases
         .iter()
+        .filter(|c| c.solver.is_none())
         .filter_map(|c| match &c.kind {
             CaseKind::Bosco { label, k } => {
                 let row = refs.bosco(label);
@@ -79,6 +81,7 @@ pub fn peak_columns(cases: &[Case], all: &[SeedRun], refs: &References) -> Vec<P
 pub fn size_points(cases: &[Case], all: &[SeedRun], refs: &References) -> Vec<SizePoint> {
     let mut out: Vec<SizePoint> = cases
         .iter()
+        .filter(|c| c.solver.is_none())
         .filter_map(|c| match c.kind {
             CaseKind::Shear { d_mm } => {
                 let seeds = all
