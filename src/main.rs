@@ -91,37 +91,7 @@ enum Command {
         threads: usize,
     },
     /// Run the validation cases (each with two seeds) and write validation/report.md.
-    Validate {
-        /// A subset with seed 1 (the tension block and AE0 by both solvers, AE5, AE8, AE5 K = 5; about
-        /// a minute), into validation/quick/.
-        #[arg(long)]
-        quick: bool,
-        /// Folder of the runs (default validation/runs; validation/quick/runs with --quick).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Reuse runs already in the output folder.
-        #[arg(long)]
-        reuse: bool,
-        /// Run nothing: write the report from the runs in the output folder (missing runs are
-        /// reported as not run, with the command that runs them).
-        #[arg(long)]
-        report_only: bool,
-        /// Run only this case (repeatable; e.g. `--case ae5 --case ae5_k5`): the report still
-        /// covers every case, the others read from the runs in the output folder.
-        #[arg(long = "case", value_name = "ID")]
-        cases: Vec<String>,
-        /// The report (default validation/report.md; validation/quick/report.md with --quick;
-        /// OUT/report.md with --out).
-        #[arg(long)]
-        report: Option<PathBuf>,
-        /// Runs at a time, each on one thread (at least 1; the runs and the report's checks are
-        /// the same whatever the number).
-        #[arg(long, default_value_t = 1, value_parser = threads_arg, allow_negative_numbers = true)]
-        jobs: usize,
-        /// No progress bars.
-        #[arg(long)]
-        quiet: bool,
-    },
+    Validate(ValidateArgs),
 }
 
 fn main() -> ExitCode {
@@ -324,25 +294,7 @@ fn dispatch(cli: Cli) -> Result<()> {
             max_deflection_mm,
             threads,
         } => bench(scenario, out, max_deflection_mm, threads),
-        Command::Validate {
-            quick,
-            out,
-            reuse,
-            report_only,
-            cases,
-            report,
-            jobs,
-            quiet,
-        } => validate(ValidateArgs {
-            quick,
-            out,
-            reuse,
-            report_only,
-            cases,
-            report,
-            jobs,
-            quiet,
-        }),
+        Command::Validate(a) => validate(a),
     }
 }
 
@@ -398,14 +350,36 @@ fn bench(
 }
 
 /// The options of `rcdem validate`.
+#[derive(clap::Args)]
 struct ValidateArgs {
+    /// A subset with seed 1 (the tension block and AE0 by both solvers, AE5, AE8, AE5 K = 5; about
+    /// a minute), into validation/quick/.
+    #[arg(long)]
     quick: bool,
+    /// Folder of the runs (default validation/runs; validation/quick/runs with --quick).
+    #[arg(long)]
     out: Option<PathBuf>,
+    /// Reuse runs already in the output folder.
+    #[arg(long)]
     reuse: bool,
+    /// Run nothing: write the report from the runs in the output folder (missing runs are
+    /// reported as not run, with the command that runs them).
+    #[arg(long)]
     report_only: bool,
+    /// Run only this case (repeatable; e.g. `--case ae5 --case ae5_k5`): the report still
+    /// covers every case, the others read from the runs in the output folder.
+    #[arg(long = "case", value_name = "ID")]
     cases: Vec<String>,
+    /// The report (default validation/report.md; validation/quick/report.md with --quick;
+    /// OUT/report.md with --out).
+    #[arg(long)]
     report: Option<PathBuf>,
+    /// Runs at a time, each on one thread (at least 1; the runs and the report's checks are
+    /// the same whatever the number).
+    #[arg(long, default_value_t = 1, value_parser = threads_arg, allow_negative_numbers = true)]
     jobs: usize,
+    /// No progress bars.
+    #[arg(long)]
     quiet: bool,
 }
 

@@ -4,40 +4,15 @@
 
 mod common;
 use common::curve;
-use rcdem::scenario::Scenario;
 use rcdem::validate::cases::{bosco_cases, Case};
 use rcdem::validate::check::Verdict;
-use rcdem::validate::readback::RunSummary;
 use rcdem::validate::reference::References;
 use rcdem::validate::runs::SeedRun;
 use rcdem::validate::{analyse, ValidationReport};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 fn seed_run(case: &Case, seed: u64, points: &[(f64, f64)], completed: bool) -> SeedRun {
-    let mut s = Scenario::load(&case.scenario).unwrap();
-    s.seed = seed;
-    SeedRun {
-        case_id: case.id.clone(),
-        seed,
-        dir: PathBuf::from(format!("/nonexistent/{}/seed{seed}", case.id)),
-        command: format!(
-            "rcdem run {} --seed {seed} --out x",
-            case.scenario.display()
-        ),
-        scenario: Some(s),
-        summary: Some(RunSummary {
-            completed,
-            stop_reason: if completed {
-                "max deflection reached".into()
-            } else {
-                "max_steps reached".into()
-            },
-            ..RunSummary::default()
-        }),
-        records: curve(points),
-        error: None,
-        reused: false,
-    }
+    common::seed_run(case, seed, curve(points), completed)
 }
 
 fn report(tag: &str, cases: &[Case], runs: &[SeedRun]) -> ValidationReport {

@@ -3,16 +3,15 @@
 //! case with the implicit case of the same scenario), and the note that says where the two
 //! paths part when a peak misses.
 
+mod common;
 use rcdem::record::StepRecord;
-use rcdem::scenario::Scenario;
 use rcdem::validate::analyse;
 use rcdem::validate::cases::{explicit_cases, full_cases, Case};
 use rcdem::validate::check::{Measured, Verdict};
 use rcdem::validate::cross_check::parting;
-use rcdem::validate::readback::RunSummary;
 use rcdem::validate::reference::References;
 use rcdem::validate::runs::SeedRun;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// A record: step, deflection (mm), load (kN), control, snap-back flag, damaged contacts,
 /// dissipated energy (J).
@@ -61,23 +60,7 @@ fn explicit_curve(peak: f64) -> Vec<StepRecord> {
 }
 
 fn seed_run(case: &Case, seed: u64, records: Vec<StepRecord>) -> SeedRun {
-    let mut s = Scenario::load(&case.scenario).unwrap();
-    s.seed = seed;
-    SeedRun {
-        case_id: case.id.clone(),
-        seed,
-        dir: PathBuf::from(format!("/nonexistent/{}/seed{seed}", case.id)),
-        command: format!("rcdem run {} --seed {seed}", case.scenario.display()),
-        scenario: Some(s),
-        summary: Some(RunSummary {
-            completed: true,
-            stop_reason: "load fell below 0.05 of the peak".into(),
-            ..RunSummary::default()
-        }),
-        records,
-        error: None,
-        reused: false,
-    }
+    common::seed_run(case, seed, records, true)
 }
 
 fn cases() -> Vec<Case> {

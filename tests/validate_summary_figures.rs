@@ -15,27 +15,16 @@ use rcdem::validate::runs::SeedRun;
 use rcdem::validate::summary_figures::{
     peak_columns, peaks_svg, size_effect_svg, size_points, SizePoint,
 };
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// A completed run of `case` whose curve peaks at `p` kN and falls to half of it.
 fn seed_run(case: &Case, seed: u64, p: f64) -> SeedRun {
-    let mut s = Scenario::load(&case.scenario).unwrap();
-    s.seed = seed;
-    SeedRun {
-        case_id: case.id.clone(),
+    common::seed_run(
+        case,
         seed,
-        dir: PathBuf::from(format!("/nonexistent/{}/seed{seed}", case.id)),
-        command: format!("rcdem run {} --seed {seed}", case.scenario.display()),
-        scenario: Some(s),
-        summary: Some(RunSummary {
-            completed: true,
-            stop_reason: "load fell below the fraction of the peak".into(),
-            ..RunSummary::default()
-        }),
-        records: curve(&[(0.1, 0.6 * p), (0.2, p), (0.3, 0.5 * p)]),
-        error: None,
-        reused: false,
-    }
+        curve(&[(0.1, 0.6 * p), (0.2, p), (0.3, 0.5 * p)]),
+        true,
+    )
 }
 
 fn refs() -> References {

@@ -66,21 +66,7 @@ pub fn curve_svg(title: &str, records: &[StepRecord]) -> String {
     let panels = if cmod { 2.0 } else { 1.0 };
     let width = LEFT + panels * PANEL_W + (panels - 1.0) * GAP + 40.0;
     let height = TOP + PANEL_H + 100.0;
-    let mut doc = Svg::new(width, height, [0.0, 0.0, width, height]);
-    doc.text(
-        [0.5 * width, 30.0],
-        20.0,
-        Anchor::Middle,
-        title,
-        "font-weight=\"bold\"",
-    );
-    doc.text(
-        [0.5 * width, 54.0],
-        13.0,
-        Anchor::Middle,
-        &subtitle(records, cmod),
-        "fill=\"#444\"",
-    );
+    let mut doc = Svg::titled(width, height, title, &subtitle(records, cmod));
     let peak = peak_index(records);
     let frame = [LEFT, TOP, PANEL_W, PANEL_H];
     let pts = curve_points(records, |r| r.deflection_mm);
@@ -233,20 +219,11 @@ pub fn overlay_svg(title: &str, curves: &[(&str, &[StepRecord])]) -> String {
     let legend_w = 260.0;
     let width = LEFT + panel_w + 40.0 + legend_w;
     let height = TOP + PANEL_H + 70.0;
-    let mut doc = Svg::new(width, height, [0.0, 0.0, width, height]);
-    doc.text(
-        [0.5 * width, 30.0],
-        20.0,
-        Anchor::Middle,
+    let mut doc = Svg::titled(
+        width,
+        height,
         title,
-        "font-weight=\"bold\"",
-    );
-    doc.text(
-        [0.5 * width, 54.0],
-        13.0,
-        Anchor::Middle,
         &format!("load–deflection of {} runs", curves.len()),
-        "fill=\"#444\"",
     );
     let all: Vec<[f64; 2]> = curves
         .iter()

@@ -263,6 +263,27 @@ impl Svg {
         );
     }
 
+    /// A `width` × `height` page with a bold title and a grey subtitle centred on top (the
+    /// layout of every plot rcdem writes).
+    pub fn titled(width: f64, height: f64, title: &str, subtitle: &str) -> Svg {
+        let mut doc = Svg::new(width, height, [0.0, 0.0, width, height]);
+        doc.text(
+            [0.5 * width, 30.0],
+            20.0,
+            Anchor::Middle,
+            title,
+            "font-weight=\"bold\"",
+        );
+        doc.text(
+            [0.5 * width, 54.0],
+            13.0,
+            Anchor::Middle,
+            subtitle,
+            "fill=\"#444\"",
+        );
+        doc
+    }
+
     /// Close the document and return its text.
     pub fn finish(mut self) -> String {
         self.buf.push_str("</svg>\n");

@@ -165,9 +165,14 @@ pub fn platen_cases() -> Vec<Case> {
 /// energy the implicit path gives back to the plate along it goes into the motion of the drop
 /// and the damping) — what the work of fracture of a plate-controlled test is (session 20).
 pub fn explicit_cases() -> Vec<Case> {
-    calibration_cases()
+    explicit_variants(calibration_cases(), &["table1_tension"])
+}
+
+/// The cases `ids` of `cases` run by the explicit solver, each named `<id>_explicit`.
+fn explicit_variants(cases: Vec<Case>, ids: &[&str]) -> Vec<Case> {
+    cases
         .into_iter()
-        .filter(|c| c.id == "table1_tension")
+        .filter(|c| ids.contains(&c.id.as_str()))
         .map(|c| Case {
             id: format!("{}_explicit", c.id),
             ..c.with_solver(SolverKind::Explicit)
@@ -178,14 +183,7 @@ pub fn explicit_cases() -> Vec<Case> {
 /// The cross-check of a Bosco beam with the paper's own method: the plain beam AE0 and its seeds
 /// run by the explicit solver (SPEC §6, session 21): the paper's method on the paper's beam.
 pub fn explicit_beam_cases() -> Vec<Case> {
-    bosco_cases()
-        .into_iter()
-        .filter(|c| c.id == "ae0")
-        .map(|c| Case {
-            id: format!("{}_explicit", c.id),
-            ..c.with_solver(SolverKind::Explicit)
-        })
-        .collect()
+    explicit_variants(bosco_cases(), &["ae0"])
 }
 
 /// The Bosco beams of Table 2: AE0–AE10 with K = 0.001 and AE4–AE10 with K = 5.

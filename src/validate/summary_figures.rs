@@ -115,21 +115,7 @@ fn page(title: &str, subtitle: &str) -> (Svg, [f64; 4], f64) {
     let (left, top, panel_w, panel_h, legend_w) = (90.0, 80.0, 560.0, 340.0, 300.0);
     let width = left + panel_w + 40.0 + legend_w;
     let height = top + panel_h + 70.0;
-    let mut doc = Svg::new(width, height, [0.0, 0.0, width, height]);
-    doc.text(
-        [0.5 * width, 30.0],
-        20.0,
-        Anchor::Middle,
-        title,
-        "font-weight=\"bold\"",
-    );
-    doc.text(
-        [0.5 * width, 54.0],
-        13.0,
-        Anchor::Middle,
-        subtitle,
-        "fill=\"#444\"",
-    );
+    let doc = Svg::titled(width, height, title, subtitle);
     (doc, [left, top, panel_w, panel_h], left + panel_w + 40.0)
 }
 
@@ -172,6 +158,12 @@ fn marker(doc: &mut Svg, c: [f64; 2], m: Marker, colour: &str) {
 
 /// A legend sample drawn centred at a point.
 type Sample = dyn Fn(&mut Svg, [f64; 2]);
+
+/// A horizontal line of half-length `half` centred at `c`, with stroke attributes `stroke`
+/// (a mean bar, a legend sample).
+fn dash(doc: &mut Svg, c: [f64; 2], half: f64, stroke: &str) {
+    doc.line([c[0] - half, c[1]], [c[0] + half, c[1]], stroke);
+}
 
 /// One legend line at row `k`: a marker or a line sample and the text.
 fn legend(doc: &mut Svg, x: f64, top: f64, k: usize, sample: &Sample, text: &str) {
@@ -222,9 +214,13 @@ pub fn peaks_svg(columns: &[PeakColumn]) -> String {
             marker(&mut doc, ax.map([x, p]), Marker::Dot, colour);
         }
         if let Some(m) = mean(&c.seeds) {
-            let a = ax.map([x - 0.1, m]);
-            let b = ax.map([x + 0.1, m]);
-            doc.line(a, b, &format!("stroke=\"{colour}\" stroke-width=\"3\""));
+            let half = ax.map([x + 0.1, m])[0] - ax.map([x, m])[0];
+            dash(
+                &mut doc,
+                ax.map([x, m]),
+                half,
+                &format!("stroke=\"{colour}\" stroke-width=\"3\""),
+            );
         }
         if let Some(p) = c.paper_kn {
             marker(&mut doc, ax.map([x, p]), Marker::Circle, colour);
@@ -251,13 +247,7 @@ pub fn peaks_svg(columns: &[PeakColumn]) -> String {
             "rcdem K = 0.001, a seed",
         ),
         (
-            &|d, c| {
-                d.line(
-                    [c[0] - 8.0, c[1]],
-                    [c[0] + 8.0, c[1]],
-                    &format!("stroke=\"{BLUE}\" stroke-width=\"3\""),
-                )
-            },
+            &|d, c| dash(d, c, 8.0, &format!("stroke=\"{BLUE}\" stroke-width=\"3\"")),
             "rcdem K = 0.001, mean",
         ),
         (
@@ -269,13 +259,7 @@ pub fn peaks_svg(columns: &[PeakColumn]) -> String {
             "rcdem K = 5, a seed",
         ),
         (
-            &|d, c| {
-                d.line(
-                    [c[0] - 8.0, c[1]],
-                    [c[0] + 8.0, c[1]],
-                    &format!("stroke=\"{RED}\" stroke-width=\"3\""),
-                )
-            },
+            &|d, c| dash(d, c, 8.0, &format!("stroke=\"{RED}\" stroke-width=\"3\"")),
             "rcdem K = 5, mean",
         ),
         (
@@ -416,9 +400,10 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
         (&|d, c| marker(d, c, Marker::Dot, BLUE), "rcdem, a seed"),
         (
             &|d, c| {
-                d.line(
-                    [c[0] - 10.0, c[1]],
-                    [c[0] + 10.0, c[1]],
+                dash(
+                    d,
+                    c,
+                    10.0,
                     &format!("stroke=\"{BLUE}\" stroke-width=\"2.2\""),
                 )
             },
@@ -426,9 +411,10 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
         ),
         (
             &|d, c| {
-                d.line(
-                    [c[0] - 10.0, c[1]],
-                    [c[0] + 10.0, c[1]],
+                dash(
+                    d,
+                    c,
+                    10.0,
                     &format!("stroke=\"{BLUE}\" stroke-width=\"1.2\" stroke-dasharray=\"8 3 2 3\""),
                 )
             },
@@ -440,9 +426,10 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
         ),
         (
             &|d, c| {
-                d.line(
-                    [c[0] - 10.0, c[1]],
-                    [c[0] + 10.0, c[1]],
+                dash(
+                    d,
+                    c,
+                    10.0,
                     &format!("stroke=\"{GREY}\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\""),
                 )
             },
@@ -450,9 +437,10 @@ pub fn size_effect_svg(points: &[SizePoint]) -> String {
         ),
         (
             &|d, c| {
-                d.line(
-                    [c[0] - 10.0, c[1]],
-                    [c[0] + 10.0, c[1]],
+                dash(
+                    d,
+                    c,
+                    10.0,
                     &format!("stroke=\"{GREY}\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\""),
                 )
             },

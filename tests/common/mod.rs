@@ -165,3 +165,37 @@ pub fn assert_energy_with_jumps(records: &[rcdem::record::StepRecord]) {
         before = r.damped_j;
     }
 }
+
+/// A finished validation run of `case` with `seed` and the given records (no files on disk):
+/// completed (stopped by max deflection) or not (stopped by the step cap).
+pub fn seed_run(
+    case: &rcdem::validate::cases::Case,
+    seed: u64,
+    records: Vec<rcdem::record::StepRecord>,
+    completed: bool,
+) -> rcdem::validate::runs::SeedRun {
+    let mut s = rcdem::scenario::Scenario::load(&case.scenario).unwrap();
+    s.seed = seed;
+    rcdem::validate::runs::SeedRun {
+        case_id: case.id.clone(),
+        seed,
+        dir: std::path::PathBuf::from(format!("/nonexistent/{}/seed{seed}", case.id)),
+        command: format!(
+            "rcdem run {} --seed {seed} --out x",
+            case.scenario.display()
+        ),
+        scenario: Some(s),
+        summary: Some(rcdem::validate::readback::RunSummary {
+            completed,
+            stop_reason: if completed {
+                "max deflection reached".into()
+            } else {
+                "max_steps reached".into()
+            },
+            ..Default::default()
+        }),
+        records,
+        error: None,
+        reused: false,
+    }
+}
