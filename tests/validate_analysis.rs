@@ -148,6 +148,33 @@ fn an_incomplete_run_needs_a_real_drop_to_have_a_peak() {
     assert!(peak_reached(&seed_run(case, 1, &real_drop, false)));
 }
 
+/// An incomplete run whose load fell 14.5 % below its maximum and rose again (Bažant–Kazemi
+/// d = 81.28 mm seed 2 at d417443: 8.18 kN, then 7.00 kN, then a tied arch) has no peak, and
+/// the report says it re-hardened rather than that its load was still at its maximum.
+#[test]
+fn an_incomplete_run_that_re_hardened_says_so() {
+    use rcdem::validate::bosco::peak_of;
+    let case = &bosco_cases()[0];
+    let run = seed_run(
+        case,
+        2,
+        &[(0.0, 0.0), (0.75, 8.18), (0.68, 7.0), (0.73, 7.44)],
+        false,
+    );
+    let why = peak_of(&run).unwrap_err();
+    assert!(
+        why.starts_with(
+            "the run stopped after its load had fallen from its maximum so far (8.18 kN at step 2) \
+             to 7.00 kN (0.856 of it, not below 0.85) and risen again to 7.44 kN"
+        ),
+        "{why}"
+    );
+    let rising = seed_run(case, 1, &[(0.1, 10.0), (0.15, 13.2)], false);
+    assert!(peak_of(&rising)
+        .unwrap_err()
+        .starts_with("the run stopped while the load was still at its maximum so far (13.20 kN)"));
+}
+
 /// A K = 5 beam that cracks without a drop of its load (the stiff bond carries it) and whose
 /// first 10 % drop is its collapse at its maximum (AE10 K = 5 seed 1: 40.84 kN at 1.37 mm,
 /// then 18.2 kN): the bonds are still compared at 1 mm, since every run has left its initial

@@ -59,7 +59,22 @@ pub fn peak_of(run: &SeedRun) -> Result<f64, String> {
     let (p, _) =
         metrics::peak(&run.records).ok_or_else(|| format!("no steps; {}", run.status()))?;
     if run.completed() || super::calibration::peak_reached(run) {
-        Ok(p)
+        return Ok(p);
+    }
+    let k = run.records.iter().position(|r| r.load_kn == p).unwrap_or(0);
+    let lowest = run.records[k..].iter().map(|r| r.load_kn).fold(p, f64::min);
+    if lowest < super::calibration::PEAK_DROP_SEEN * p {
+        // a drop that re-hardened (a beam without stirrups as a tied arch after its first
+        // diagonal crack): the maximum so far may still be passed
+        Err(format!(
+            "the run stopped after its load had fallen from its maximum so far ({p:.2} kN at \
+             step {}) to {lowest:.2} kN ({:.3} of it, not below {}) and risen again to {:.2} kN; {}",
+            run.records[k].step,
+            lowest / p,
+            super::calibration::INCOMPLETE_POST_PEAK,
+            run.records.last().map_or(p, |r| r.load_kn),
+            run.status()
+        ))
     } else {
         Err(format!(
             "the run stopped while the load was still at its maximum so far ({p:.2} kN); {}",

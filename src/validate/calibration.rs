@@ -42,6 +42,11 @@ pub fn fracture_energy_n_per_m(dissipated_j: f64, width_mm: f64, thickness_mm: f
 /// 94 %) is not the peak.
 pub const INCOMPLETE_POST_PEAK: f64 = 0.85;
 
+/// A run that did not go through its peak by [`INCOMPLETE_POST_PEAK`] but whose load fell
+/// below this fraction of its maximum so far and rose again is said to have re-hardened (the
+/// report names the drop rather than calling the load still at its maximum).
+pub const PEAK_DROP_SEEN: f64 = 0.99;
+
 /// Relative load drop that marks a compression block's first failure: the first time the load
 /// falls this far below its running maximum (one dynamic jump breaks bonds across the block).
 pub const FIRST_FAILURE_DROP: f64 = 0.05;
