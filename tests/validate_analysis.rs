@@ -6,24 +6,15 @@ mod common;
 use common::curve;
 use rcdem::validate::cases::{bosco_cases, Case};
 use rcdem::validate::check::Verdict;
-use rcdem::validate::reference::References;
 use rcdem::validate::runs::SeedRun;
-use rcdem::validate::{analyse, ValidationReport};
-use std::path::Path;
+use rcdem::validate::ValidationReport;
 
 fn seed_run(case: &Case, seed: u64, points: &[(f64, f64)], completed: bool) -> SeedRun {
     common::seed_run(case, seed, curve(points), completed)
 }
 
 fn report(tag: &str, cases: &[Case], runs: &[SeedRun]) -> ValidationReport {
-    let refs = References::load(Path::new("validation/reference")).unwrap();
-    let out = std::env::temp_dir().join(format!(
-        "rcdem-validate-analysis-{tag}-{}",
-        std::process::id()
-    ));
-    let r = analyse(cases, runs, &refs, &out).unwrap();
-    let _ = std::fs::remove_dir_all(&out);
-    r
+    common::analyse_in_temp(&format!("validate-analysis-{tag}"), cases, runs)
 }
 
 fn verdict(r: &ValidationReport, quantity: &str) -> Verdict {

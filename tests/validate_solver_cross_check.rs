@@ -5,7 +5,6 @@
 
 mod common;
 use rcdem::record::StepRecord;
-use rcdem::validate::analyse;
 use rcdem::validate::cases::{explicit_cases, full_cases, Case};
 use rcdem::validate::check::{Measured, Verdict};
 use rcdem::validate::cross_check::parting;
@@ -80,14 +79,11 @@ fn rows(explicit_peaks: [f64; 2]) -> (Vec<rcdem::validate::check::Check>, Vec<St
         runs.push(seed_run(&cases[0], seed, implicit_curve(120.0)));
         runs.push(seed_run(&cases[1], seed, explicit_curve(explicit_peaks[k])));
     }
-    let refs = References::load(Path::new("validation/reference")).unwrap();
-    let dir = std::env::temp_dir().join(format!(
-        "rcdem-solver-cross-check-{}-{}",
-        explicit_peaks[0],
-        std::process::id()
-    ));
-    let r = analyse(&cases, &runs, &refs, &dir).unwrap();
-    let _ = std::fs::remove_dir_all(&dir);
+    let r = common::analyse_in_temp(
+        &format!("solver-cross-check-{}", explicit_peaks[0]),
+        &cases,
+        &runs,
+    );
     let checks: Vec<_> = r
         .checks
         .into_iter()
@@ -188,10 +184,7 @@ fn the_explicit_beam_is_checked_against_its_implicit_beam_only() {
         runs.push(seed_run(&ae0, seed, implicit_curve(120.0)));
         runs.push(seed_run(&ex, seed, explicit_curve(121.0)));
     }
-    let refs = References::load(Path::new("validation/reference")).unwrap();
-    let dir = std::env::temp_dir().join(format!("rcdem-beam-cross-check-{}", std::process::id()));
-    let r = analyse(&cases, &runs, &refs, &dir).unwrap();
-    let _ = std::fs::remove_dir_all(&dir);
+    let r = common::analyse_in_temp("beam-cross-check", &cases, &runs);
     let rows: Vec<_> = r
         .checks
         .iter()
@@ -212,7 +205,12 @@ fn the_explicit_beam_is_checked_against_its_implicit_beam_only() {
         .count();
     assert_eq!(table2, 1);
     assert_eq!(
-        rcdem::validate::summary_figures::peak_columns(&cases, &runs, &refs).len(),
+        rcdem::validate::summary_figures::peak_columns(
+            &cases,
+            &runs,
+            &References::load(Path::new("validation/reference")).unwrap()
+        )
+        .len(),
         1
     );
 }

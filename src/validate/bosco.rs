@@ -56,20 +56,19 @@ pub fn plastic_load(s: &crate::scenario::Scenario) -> Option<f64> {
 /// The peak load (kN) of a run, or why it does not count: a run that stopped while its load was
 /// still rising (without completing) has no peak.
 pub fn peak_of(run: &SeedRun) -> Result<f64, String> {
-    let (p, _) =
-        metrics::peak(&run.records).ok_or_else(|| format!("no steps; {}", run.status()))?;
+    let (p, from_peak) =
+        super::calibration::from_peak(run).ok_or_else(|| format!("no steps; {}", run.status()))?;
     if run.completed() || super::calibration::peak_reached(run) {
         return Ok(p);
     }
-    let k = run.records.iter().position(|r| r.load_kn == p).unwrap_or(0);
-    let lowest = run.records[k..].iter().map(|r| r.load_kn).fold(p, f64::min);
+    let lowest = from_peak.iter().map(|r| r.load_kn).fold(p, f64::min);
     if lowest < super::calibration::PEAK_DROP_SEEN * p {
         // a drop that re-hardened (a beam without stirrups as a tied arch after its first
         // diagonal crack): the maximum so far may still be passed
         Err(format!(
             "the run stopped after its load had fallen from its maximum so far ({p:.2} kN at \
              step {}) to {lowest:.2} kN ({:.3} of it, not below {}) and risen again to {:.2} kN; {}",
-            run.records[k].step,
+            from_peak[0].step,
             lowest / p,
             super::calibration::INCOMPLETE_POST_PEAK,
             run.records.last().map_or(p, |r| r.load_kn),

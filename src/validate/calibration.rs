@@ -55,16 +55,22 @@ pub const FIRST_FAILURE_DROP: f64 = 0.05;
 /// completed run, whose stop criteria end it after its peak), or less than
 /// [`INCOMPLETE_POST_PEAK`] of it (a run that did not complete).
 pub fn peak_reached(run: &SeedRun) -> bool {
-    let Some((p, _)) = super::metrics::peak(&run.records) else {
+    let Some((p, from_peak)) = from_peak(run) else {
         return false;
     };
-    let k = run.records.iter().position(|r| r.load_kn == p).unwrap_or(0);
     let fraction = if run.completed() {
         0.99
     } else {
         INCOMPLETE_POST_PEAK
     };
-    run.records[k..].iter().any(|r| r.load_kn < fraction * p)
+    from_peak.iter().any(|r| r.load_kn < fraction * p)
+}
+
+/// A run's largest load and its records from the first that carries it on, if it has steps.
+pub fn from_peak(run: &SeedRun) -> Option<(f64, &[crate::record::StepRecord])> {
+    let (p, _) = super::metrics::peak(&run.records)?;
+    let k = run.records.iter().position(|r| r.load_kn == p).unwrap_or(0);
+    Some((p, &run.records[k..]))
 }
 
 /// Geometry `(b, h, t)` of a run's scenario.

@@ -199,3 +199,19 @@ pub fn seed_run(
         reused: false,
     }
 }
+
+/// `validate::analyse` of synthetic runs against the committed references, into a temporary
+/// folder (named by `tag` and the process) that is removed afterwards.
+pub fn analyse_in_temp(
+    tag: &str,
+    cases: &[rcdem::validate::cases::Case],
+    runs: &[rcdem::validate::runs::SeedRun],
+) -> rcdem::validate::ValidationReport {
+    let refs =
+        rcdem::validate::reference::References::load(std::path::Path::new("validation/reference"))
+            .unwrap();
+    let out = std::env::temp_dir().join(format!("rcdem-{tag}-{}", std::process::id()));
+    let r = rcdem::validate::analyse(cases, runs, &refs, &out).unwrap();
+    let _ = std::fs::remove_dir_all(&out);
+    r
+}
