@@ -100,6 +100,8 @@ pub fn run(s: &Scenario, out: &Path, threads: usize) -> Result<BenchReport, JobE
                 solver: kind,
                 threads,
                 progress: None,
+                checkpoint_every_s: None,
+                resume: false,
             },
         );
         let summary: Summary = match result {

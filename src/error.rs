@@ -69,4 +69,7 @@ pub enum SolverError {
     },
     #[error("output: {0}")]
     Output(String),
+    /// A checkpoint that does not fit the model it is continued on.
+    #[error("checkpoint: {0}")]
+    Checkpoint(String),
 }

@@ -11,6 +11,12 @@ pub fn request() {
     REQUESTED.store(true, Ordering::SeqCst);
 }
 
+/// Withdraw a stop request (a library caller that goes on with another run after a stop, such
+/// as a run continued from the checkpoint the stopped run wrote).
+pub fn clear() {
+    REQUESTED.store(false, Ordering::SeqCst);
+}
+
 /// Whether a stop has been requested.
 pub fn requested() -> bool {
     REQUESTED.load(Ordering::SeqCst)

@@ -4,8 +4,9 @@
 //! every N steps); `summary.json` is written at the end, also when the solver fails, so a failed
 //! or killed run keeps everything computed so far.
 
+use crate::checkpoint::{self, CheckpointError, RunCheckpoint, CHECKPOINT_FILE};
 use crate::error::{ModelError, PackingError, ScenarioError, SolverError};
-use crate::implicit::{self, Observer, Outcome};
+use crate::implicit::{self, Observer, Outcome, PathCheckpoint};
 use crate::model::Model;
 use crate::output::{
     crack_table::write_crack_table,
@@ -31,6 +32,11 @@ pub enum JobError {
     Model(#[from] ModelError),
     #[error(transparent)]
     Solver(#[from] SolverError),
+    #[error(transparent)]
+    Checkpoint(#[from] CheckpointError),
+    /// A request the run cannot honour (named with the option at fault).
+    #[error("{0}")]
+    Usage(String),
     /// The cause is the error's source (printed by the CLI's error chain).
     #[error("{path}")]
     Io {
@@ -56,6 +62,11 @@ pub struct RunOptions<'a> {
     pub threads: usize,
     /// Called after every accepted step (progress display).
     pub progress: Option<Progress<'a>>,
+    /// Write `checkpoint.bin` every this many seconds and when the run is stopped from outside
+    /// (implicit solver; `None`: never).
+    pub checkpoint_every_s: Option<f64>,
+    /// Continue the run in `out_dir` from its `checkpoint.bin` instead of starting it.
+    pub resume: bool,
 }
 
 /// What a finished run reports.
@@ -105,6 +116,21 @@ struct Files<'a, 'b> {
     sections: bool,
     peak_section: Option<(usize, Section)>,
     progress: &'b mut Option<Progress<'a>>,
+    checkpoints: Checkpoints,
+}
+
+/// When and where [`Files`] writes the run's checkpoint, and what it records of the run.
+struct Checkpoints {
+    every_s: Option<f64>,
+    path: PathBuf,
+    /// Last checkpoint written (or the start of this part of the run).
+    last: Instant,
+    /// Start of this part of the run, and the wall time of the parts before it (s).
+    start: Instant,
+    wall_before_s: f64,
+    scenario_json: String,
+    threads: usize,
+    resumed_at: Vec<usize>,
 }
 
 impl Observer for Files<'_, '_> {
@@ -141,12 +167,41 @@ impl Observer for Files<'_, '_> {
         }
         Ok(())
     }
+
+    fn wants_checkpoint(&mut self, _next_step: usize, stopping: bool) -> bool {
+        let c = &self.checkpoints;
+        match c.every_s {
+            None => false,
+            Some(every) => stopping || c.last.elapsed().as_secs_f64() >= every,
+        }
+    }
+
+    fn on_checkpoint(&mut self, path: &PathCheckpoint) -> Result<(), SolverError> {
+        let c = &mut self.checkpoints;
+        let cp = RunCheckpoint {
+            build: env!("RCDEM_BUILD").to_string(),
+            scenario_json: c.scenario_json.clone(),
+            threads: c.threads,
+            wall_s: c.wall_before_s + c.start.elapsed().as_secs_f64(),
+            resumed_at: c.resumed_at.clone(),
+            vtk_entries: self.vtk.entries().to_vec(),
+            vtk_peak_kn: self.vtk_peak,
+            peak_kn: self.peak,
+            peak_section: self.peak_section.clone(),
+            path,
+        };
+        checkpoint::write(&c.path, &cp)
+            .map_err(|e| SolverError::Output(format!("{}: {e}", c.path.display())))?;
+        c.last = Instant::now();
+        Ok(())
+    }
 }
 
 /// The files a run writes into its folder. [`run`] removes those an earlier run left there
 /// before it starts, so a run that fails or is stopped early is never read back (by a user or
 /// by `rcdem validate`) with an older run's curve, crack table or ParaView frames.
-pub const RUN_FILES: [&str; 9] = [
+pub const RUN_FILES: [&str; 10] = [
+    CHECKPOINT_FILE,
     "packing.csv",
     "packing.json",
     "packing.svg",
@@ -174,30 +229,95 @@ fn clear_previous(dir: &Path) -> Result<(), JobError> {
     }
 }
 
-/// Run a scenario end to end. A solver failure is returned as an error after `summary.json`
+/// Read the checkpoint a run is continued from and check that it is this run's.
+fn read_checkpoint(
+    path: &Path,
+    scenario_json: &str,
+    threads: usize,
+    solver: SolverKind,
+) -> Result<RunCheckpoint<PathCheckpoint>, JobError> {
+    if solver != SolverKind::Implicit {
+        return Err(JobError::Usage(
+            "--resume: checkpoints are written and continued by the implicit solver only".into(),
+        ));
+    }
+    if !path.exists() {
+        return Err(JobError::Usage(format!(
+            "--resume: there is no checkpoint {} (a run leaves one when it is stopped by SIGINT or SIGTERM, or killed after its first checkpoint; a run that completed, failed or reached max_steps removes it)",
+            path.display()
+        )));
+    }
+    let cp = checkpoint::read(path)?;
+    cp.check(path, scenario_json, threads, env!("RCDEM_BUILD"))?;
+    Ok(cp)
+}
+
+/// Run a scenario end to end (or continue it from its checkpoint, [`RunOptions::resume`]). A solver failure is returned as an error after `summary.json`
 /// (with `completed = false`) and everything before it are on disk.
 pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     let start = Instant::now();
     let dir = opts.out_dir.clone();
     std::fs::create_dir_all(&dir).map_err(io(&dir))?;
-    clear_previous(&dir)?;
+    let cp_path = dir.join(CHECKPOINT_FILE);
+    let scenario_json = serde_json::to_string(s)
+        .map_err(|e| JobError::Usage(format!("scenario {}: cannot be recorded: {e}", s.name)))?;
+    let threads = opts.threads.max(1);
+    let resumed = if opts.resume {
+        Some(read_checkpoint(
+            &cp_path,
+            &scenario_json,
+            threads,
+            opts.solver,
+        )?)
+    } else {
+        clear_previous(&dir)?;
+        None
+    };
     let (spec, p, mut model) = prepare(s)?;
-    model.threads = opts.threads.max(1);
+    model.threads = threads;
     write_packing_files(&dir, &spec, &p)?;
     let curve_path = dir.join("curve.csv");
-    let curve = CurveWriter::create(&curve_path).map_err(io(&curve_path))?;
+    let mut curve = CurveWriter::create(&curve_path).map_err(io(&curve_path))?;
     let vtk_dir = dir.join("vtk");
-    let vtk = VtkSeries::new(&vtk_dir).map_err(io(&vtk_dir))?;
+    let vtk = match &resumed {
+        None => VtkSeries::new(&vtk_dir),
+        Some(cp) => VtkSeries::continue_from(&vtk_dir, &cp.vtk_entries),
+    }
+    .map_err(io(&vtk_dir))?;
+    if let Some(cp) = &resumed {
+        // the curve of the steps before the checkpoint (a killed run may have written more)
+        for r in cp.path.records() {
+            curve.push(r).map_err(io(&curve_path))?;
+        }
+    }
+    let mut resumed_at = resumed
+        .as_ref()
+        .map(|cp| cp.resumed_at.clone())
+        .unwrap_or_default();
+    if let Some(cp) = &resumed {
+        resumed_at.push(cp.path.next_step);
+    }
+    let wall_before_s = resumed.as_ref().map(|cp| cp.wall_s).unwrap_or(0.0);
     let mut files = Files {
         curve,
         curve_path,
         vtk,
         vtk_every: s.solver.vtk_every,
-        vtk_peak: 0.0,
-        peak: 0.0,
+        vtk_peak: resumed.as_ref().map(|cp| cp.vtk_peak_kn).unwrap_or(0.0),
+        peak: resumed.as_ref().map(|cp| cp.peak_kn).unwrap_or(0.0),
         sections: s.loading.kind == crate::scenario::LoadingKind::ThreePoint,
-        peak_section: None,
+        peak_section: resumed.as_ref().and_then(|cp| cp.peak_section.clone()),
         progress: &mut opts.progress,
+        checkpoints: Checkpoints {
+            every_s: opts.checkpoint_every_s,
+            path: cp_path.clone(),
+            last: start,
+            start,
+            wall_before_s,
+            scenario_json,
+            threads,
+            resumed_at: resumed_at.clone(),
+        },
     };
     let par = if opts.threads > 1 {
         faer::Par::rayon(opts.threads)
@@ -208,13 +328,26 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
         SolverKind::Implicit => {
             let mut settings = implicit::Settings::from_scenario(s, &model);
             settings.par = par;
-            implicit::run(&mut model, &settings, &mut files)?
+            match resumed {
+                None => implicit::run(&mut model, &settings, &mut files)?,
+                Some(cp) => implicit::resume(&mut model, &settings, &mut files, cp.path)?,
+            }
         }
         SolverKind::Explicit => {
             let settings = crate::explicit::ExplicitSettings::from_scenario(s, &model);
             crate::explicit::run(&mut model, &settings, &mut files)?
         }
     };
+    // the checkpoint stays only for a run stopped from outside (it continues from there); a run
+    // that completed, failed or reached its step limit would go the same way again
+    let interrupted =
+        outcome.failure.is_none() && outcome.stop_reason == crate::interrupt::STOP_REASON;
+    if !interrupted {
+        match std::fs::remove_file(&cp_path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io(&cp_path)(e)),
+            _ => {}
+        }
+    }
     let mut summary = Summary {
         scenario: s.name.clone(),
         solver: match opts.solver {
@@ -253,7 +386,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions) -> Result<RunReport, JobError> {
     summary.fill_from_records(&outcome.records);
     summary.regularized_bodies = model.regularized_bodies();
     summary.factorizations = outcome.factorizations;
-    summary.wall_s = start.elapsed().as_secs_f64();
+    summary.wall_s = wall_before_s + start.elapsed().as_secs_f64();
+    summary.resumed_at_steps = resumed_at;
     if let Some(f) = &outcome.failure {
         summary.stop_reason = format!("solver failure: {f}");
     }

@@ -11,6 +11,7 @@
 //! Units inside: mm, N, MPa (N/mm²), N·mm; fracture energies per contact in N·mm.
 
 pub mod bench;
+pub mod checkpoint;
 pub mod error;
 pub mod explicit;
 pub mod implicit;

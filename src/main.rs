@@ -75,6 +75,15 @@ enum Command {
         /// `solver.max_deflection_mm`.
         #[arg(long, allow_negative_numbers = true)]
         max_deflection_mm: Option<f64>,
+        /// Write `checkpoint.bin` into the output folder every this many seconds and when the
+        /// run is stopped by SIGINT or SIGTERM (implicit solver; 0: never).
+        #[arg(long, default_value_t = 600.0, allow_negative_numbers = true)]
+        checkpoint_every_s: f64,
+        /// Continue the run in the output folder from its `checkpoint.bin` (same scenario,
+        /// --seed, --max-deflection-mm, --threads and build): the path goes on bit for bit as
+        /// if the run had not stopped.
+        #[arg(long)]
+        resume: bool,
     },
     /// Run both solvers on the same assembly: wall time, steps, factorizations, peak, initial
     /// stiffness and their ratios (bench.json, curve_overlay.svg).
@@ -226,9 +235,16 @@ fn dispatch(cli: Cli) -> Result<()> {
             threads,
             quiet,
             max_deflection_mm,
+            checkpoint_every_s,
+            resume,
         } => {
             let mut s = load(&scenario, seed)?;
             stop_at(&mut s, max_deflection_mm)?;
+            if !(checkpoint_every_s.is_finite() && checkpoint_every_s >= 0.0) {
+                anyhow::bail!(
+                    "--checkpoint-every-s = {checkpoint_every_s}: must be a number of seconds ≥ 0 (0: no checkpoints)"
+                );
+            }
             let given = out.is_some();
             let dir = default_out(&s, out);
             out_folder(&dir, given)?;
@@ -253,6 +269,8 @@ fn dispatch(cli: Cli) -> Result<()> {
                 solver,
                 threads,
                 progress: Some(&mut show),
+                checkpoint_every_s: (checkpoint_every_s > 0.0).then_some(checkpoint_every_s),
+                resume,
             };
             let result = job::run(&s, opts);
             bar.finish_and_clear();
@@ -286,6 +304,22 @@ fn dispatch(cli: Cli) -> Result<()> {
                 }
             );
             say!("wrote {}", report.out_dir.display());
+            let cp = report.out_dir.join(rcdem::checkpoint::CHECKPOINT_FILE);
+            if cp.exists() {
+                let mut same = seed.map(|n| format!(" --seed {n}")).unwrap_or_default();
+                if let Some(d) = max_deflection_mm {
+                    same += &format!(" --max-deflection-mm {d}");
+                }
+                if threads > 1 {
+                    same += &format!(" --threads {threads}");
+                }
+                say!(
+                    "checkpoint {}: continue with `rcdem run {}{same} --out {} --resume` (with this build)",
+                    cp.display(),
+                    scenario.display(),
+                    report.out_dir.display()
+                );
+            }
             Ok(())
         }
         Command::Bench {

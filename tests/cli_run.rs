@@ -248,8 +248,9 @@ fn a_closed_pipe_ends_check_quietly_not_with_a_panic() {
 }
 
 /// SIGTERM during a run: the solver stops before its next step and writes the summary (not
-/// completed, the interruption as stop reason), the pictures and the curve up to the last
-/// converged step; the program exits with 130.
+/// completed, the interruption as stop reason), the pictures, the curve up to the last
+/// converged step and a checkpoint; the program exits with 130. `--resume` continues it to the
+/// whole run's curve.
 #[test]
 fn sigterm_keeps_the_results_and_exits_130() {
     let out = temp_dir("interrupt");
@@ -287,6 +288,47 @@ fn sigterm_keeps_the_results_and_exits_130() {
         "{steps} steps: the run was not stopped early"
     );
     assert!(out.join("cracks.svg").exists() && out.join("curve.svg").exists());
+    // it kept a checkpoint and says how to continue; the continuation ends where a whole run
+    // ends, with its curve byte for byte
+    assert!(out.join("checkpoint.bin").exists());
+    let resumed = notched_beam_run(&out).arg("--resume").output().unwrap();
+    let said = String::from_utf8_lossy(&resumed.stdout);
+    assert!(
+        resumed.status.success(),
+        "{said}{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    assert!(!out.join("checkpoint.bin").exists(), "{said}");
+    let whole = temp_dir("interrupt-whole");
+    assert!(notched_beam_run(&whole).status().unwrap().success());
+    let curve_of = |d: &std::path::Path| std::fs::read_to_string(d.join("curve.csv")).unwrap();
+    assert_eq!(curve_of(&out), curve_of(&whole));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["resumed_at_steps"][0].as_u64(), Some(steps + 1));
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&whole);
+}
+
+/// `--resume` where no checkpoint is, and a negative checkpoint interval: non-zero, named.
+#[test]
+fn resume_without_a_checkpoint_and_a_bad_interval_are_named() {
+    let out = temp_dir("resume-none");
+    let r = notched_beam_run(&out).arg("--resume").output().unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert!(
+        err.contains("--resume") && err.contains("checkpoint.bin"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    let r = notched_beam_run(&out)
+        .args(["--checkpoint-every-s", "-5"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert!(err.contains("--checkpoint-every-s = -5"), "{err}");
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -7,7 +7,7 @@ use crate::law::Law;
 use crate::model::{Gauge, Model, FIXED};
 
 /// Which constraint.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ControlKind {
     /// Δ(loading-plate displacement) = Δτ.
     LoadPoint,

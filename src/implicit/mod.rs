@@ -16,4 +16,4 @@ pub mod linear;
 pub mod path;
 pub mod tangent;
 
-pub use path::{run, Observer, Outcome, Settings};
+pub use path::{resume, run, Observer, Outcome, PathCheckpoint, Settings};

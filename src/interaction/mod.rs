@@ -17,7 +17,7 @@ use nalgebra::SMatrix;
 pub type Matrix6 = SMatrix<f64, 6, 6>;
 
 /// Which kind of interaction (for records and pictures).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Kind {
     /// Particle–particle bond (Eq. 3).
     ParticleParticle,
@@ -112,6 +112,22 @@ pub struct Interaction {
     pub held: f64,
 }
 
+/// Everything of an [`Interaction`] that changes along a path (its geometry and law do not):
+/// what a checkpoint keeps to continue a run bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct InteractionState {
+    pub committed: History,
+    pub trial: History,
+    pub damage_lock: f64,
+    pub response: Response,
+    pub committed_stored: f64,
+    pub frozen: bool,
+    pub was_damaging: bool,
+    pub flips: u8,
+    pub last_damaging: f64,
+    pub held: f64,
+}
+
 /// Changes of the damaging status within one attempt after which a bond's damage is held
 /// (loading, unloading, loading, unloading: the bond sits at the kink of its envelope).
 pub const FLICKER_FLIPS: u8 = 3;
@@ -184,6 +200,36 @@ impl Interaction {
             }
         }
         &self.response
+    }
+
+    /// The state that changes along a path.
+    pub fn state(&self) -> InteractionState {
+        InteractionState {
+            committed: self.committed,
+            trial: self.trial,
+            damage_lock: self.damage_lock,
+            response: self.response,
+            committed_stored: self.committed_stored,
+            frozen: self.frozen,
+            was_damaging: self.was_damaging,
+            flips: self.flips,
+            last_damaging: self.last_damaging,
+            held: self.held,
+        }
+    }
+
+    /// Take the state `s` (of this interaction, saved by [`Interaction::state`]).
+    pub fn set_state(&mut self, s: &InteractionState) {
+        self.committed = s.committed;
+        self.trial = s.trial;
+        self.damage_lock = s.damage_lock;
+        self.response = s.response;
+        self.committed_stored = s.committed_stored;
+        self.frozen = s.frozen;
+        self.was_damaging = s.was_damaging;
+        self.flips = s.flips;
+        self.last_damaging = s.last_damaging;
+        self.held = s.held;
     }
 
     /// Forget the flicker record of the last attempt (a new attempt starts at the converged

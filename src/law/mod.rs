@@ -14,6 +14,8 @@ pub mod mohr_coulomb;
 pub mod platen_friction;
 pub mod rokugo;
 
+use serde::{Deserialize, Serialize};
+
 pub use elastic::Elastic;
 pub use elastoplastic::ElastoPlastic;
 pub use mohr_coulomb::MohrCoulomb;
@@ -24,7 +26,7 @@ pub use rokugo::Softening;
 pub type Rel = [f64; 3];
 
 /// History variables of one interaction. Each law uses the fields it needs; the others stay 0.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct History {
     /// Largest normal opening reached, κ_n (mm).
     pub kappa_n: f64,
@@ -57,7 +59,7 @@ impl History {
 }
 
 /// Status flags of a response, for the active-set convergence check and the records.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Status {
     /// Damage grew in this response (the contact is on its softening envelope).
     pub damaging: bool,
@@ -69,7 +71,7 @@ pub struct Status {
 }
 
 /// What a law returns for a trial relative displacement.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Response {
     /// Forces conjugate to the relative displacements (N, N, N·mm).
     pub force: [f64; 3],

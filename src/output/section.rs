@@ -37,7 +37,9 @@ pub const HEADER: &str =
     "state,step,x_cut_mm,y_top_mm,group,interactions,fx_n,fy_n,moment_n_mm,share";
 
 /// Sign of the normal force of a crossing interaction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub enum Sign {
     Tension,
     Compression,
@@ -66,7 +68,7 @@ impl Sign {
 }
 
 /// The crossing interactions of one kind and sign, summed: their actions on the left part.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Share {
     pub kind: Kind,
     pub sign: Sign,
@@ -78,7 +80,7 @@ pub struct Share {
 }
 
 /// The free body left of a vertical cut.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Section {
     pub x_cut: f64,
     pub y_top: f64,

@@ -46,6 +46,31 @@ impl VtkSeries {
         })
     }
 
+    /// The series of a run continued from a checkpoint: the steps `entries` written before it.
+    /// The frames of other steps in `dir` (written by the run after its checkpoint) are removed
+    /// and `series.pvd` is rewritten, so the folder holds the series of the checkpoint's state.
+    pub fn continue_from(dir: &Path, entries: &[(usize, f64)]) -> std::io::Result<VtkSeries> {
+        std::fs::create_dir_all(dir)?;
+        let kept: Vec<String> = entries
+            .iter()
+            .flat_map(|&(step, _)| [particles_file_name(step), contacts_file_name(step)])
+            .collect();
+        for e in std::fs::read_dir(dir)? {
+            let name = e?.file_name().to_string_lossy().into_owned();
+            let frame = (name.starts_with("particles_") || name.starts_with("contacts_"))
+                && name.ends_with(".vtu");
+            if frame && !kept.contains(&name) {
+                std::fs::remove_file(dir.join(&name))?;
+            }
+        }
+        let series = VtkSeries {
+            dir: dir.to_path_buf(),
+            entries: entries.to_vec(),
+        };
+        series.write_pvd()?;
+        Ok(series)
+    }
+
     /// Directory of the series.
     pub fn dir(&self) -> &Path {
         &self.dir

@@ -2,13 +2,13 @@
 //!
 //! The curve is written and flushed row by row as the run goes, so a killed run keeps its curve.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
 /// One converged step (or explicit increment). Units as in the column names.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct StepRecord {
     pub step: usize,
     /// Constraint of the step: load_point, cmod, local, dissipation (explicit: displacement).
@@ -94,7 +94,10 @@ pub struct Summary {
     pub damped_j: f64,
     pub completed: bool,
     pub stop_reason: String,
+    /// Wall time of the run, over all its parts when it was continued from checkpoints (s).
     pub wall_s: f64,
+    /// Steps at which the run was continued from a checkpoint (`rcdem run --resume`).
+    pub resumed_at_steps: Vec<usize>,
     pub rcdem_version: String,
     /// The source the binary was built from: `git describe --always --dirty` at build time.
     pub rcdem_build: String,

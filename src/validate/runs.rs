@@ -131,6 +131,8 @@ pub fn run_seed(
         solver: case.solver.unwrap_or(scenario.solver.kind),
         threads: 1,
         progress: Some(&mut on_step),
+        checkpoint_every_s: None,
+        resume: false,
     };
     if let Err(e) = job::run(&scenario, opts) {
         run.error = Some(e.to_string());

@@ -16,12 +16,15 @@ use ladder::{Attempt, StepStart};
 use std::time::Instant;
 
 mod branch;
+mod checkpoint;
 mod iteration;
 mod jump;
 mod ladder;
 mod limits;
 mod settle;
 
+pub use checkpoint::PathCheckpoint;
+use checkpoint::Walk;
 pub use jump::{JumpLimits, JUMP_TOLERANCE};
 
 /// Solver settings (defaults documented on [`crate::scenario::SolverParams`]).
@@ -154,6 +157,18 @@ pub trait Observer {
         record: &StepRecord,
         new_peak: bool,
     ) -> Result<(), SolverError>;
+
+    /// Whether a checkpoint of the state before `next_step` is wanted now (`stopping`: the run
+    /// was asked to stop and ends before that step). The implicit solver asks before every
+    /// step; nothing is captured unless this says yes.
+    fn wants_checkpoint(&mut self, _next_step: usize, _stopping: bool) -> bool {
+        false
+    }
+
+    /// A checkpoint asked for by [`Observer::wants_checkpoint`].
+    fn on_checkpoint(&mut self, _checkpoint: &PathCheckpoint) -> Result<(), SolverError> {
+        Ok(())
+    }
 }
 
 /// An observer that keeps nothing (tests keep the records of [`Outcome`]).
@@ -179,7 +194,7 @@ const MAX_TARGET_FACTOR: f64 = 3.0;
 const INSENSITIVE_FACTOR: f64 = 1.3;
 
 /// Seconds per phase, and the work spent on attempts that were rejected.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Timings {
     pub assembly: f64,
     pub factorization: f64,
@@ -431,7 +446,7 @@ const CRAWL_STEPS: usize = 10;
 const CRAWL_DISSIPATION: f64 = 0.1;
 
 /// Energy audit carried between steps (N·mm).
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Audit {
     /// External work so far.
     work: f64,
@@ -483,6 +498,28 @@ pub fn run(
     model: &mut Model,
     settings: &Settings,
     obs: &mut dyn Observer,
+) -> Result<Outcome, SolverError> {
+    follow(model, settings, obs, None)
+}
+
+/// Continue the path of a run from its checkpoint: `model` is built as for the run (same
+/// scenario and seed, virgin), `settings` are the run's. The steps from
+/// [`PathCheckpoint::next_step`] on are those the run would have taken, bit for bit; the
+/// [`Outcome`] holds the records of the whole path, the checkpoint's included.
+pub fn resume(
+    model: &mut Model,
+    settings: &Settings,
+    obs: &mut dyn Observer,
+    checkpoint: PathCheckpoint,
+) -> Result<Outcome, SolverError> {
+    follow(model, settings, obs, Some(checkpoint))
+}
+
+fn follow(
+    model: &mut Model,
+    settings: &Settings,
+    obs: &mut dyn Observer,
+    checkpoint: Option<PathCheckpoint>,
 ) -> Result<Outcome, SolverError> {
     model.check_support()?;
     let n = model.n_eq();
@@ -547,62 +584,111 @@ pub fn run(
     let max_disp_step = |kind: ControlKind, model: &Model| (gauge_rate(kind, model) * lam1).abs();
 
     let auto = settings.control == Control::Auto;
-    let mut current = match settings.control {
+    let start_control = match settings.control {
         Control::Auto => settings.base,
         Control::LoadPoint => ControlKind::LoadPoint,
         Control::Cmod => ControlKind::Cmod,
         Control::Local => ControlKind::Local,
         Control::Dissipation => ControlKind::Dissipation,
     };
-    if current == ControlKind::Cmod && st.model.cmod.is_none() {
+    if start_control == ControlKind::Cmod && st.model.cmod.is_none() {
         return Err(SolverError::Model(crate::error::ModelError::Invalid(
             "cmod control needs a beam with a CMOD gauge".into(),
         )));
     }
     // the first step is elastic: always a displacement-type control
-    let first_kind = if matches!(current, ControlKind::Cmod) {
+    let first_kind = if matches!(start_control, ControlKind::Cmod) {
         ControlKind::Cmod
     } else {
         ControlKind::LoadPoint
     };
-    let mut dtau = max_disp_step(first_kind, st.model);
-    let mut first = true;
-
-    let mut records: Vec<StepRecord> = Vec::new();
     // a dead load is taken as applied gradually before the path starts: its work so far equals
     // the energy stored under it
-    let mut w_ext: f64 = st
+    let w_dead: f64 = st
         .model
         .interactions
         .iter()
         .map(|i| i.committed_stored)
         .sum();
-    let mut audit = Audit {
-        work: w_ext,
-        error: 0.0,
+    let start_walk = Walk {
+        current: start_control,
+        dtau: max_disp_step(first_kind, st.model),
+        first: true,
+        records: Vec::new(),
+        w_ext: w_dead,
+        audit: Audit {
+            work: w_dead,
+            error: 0.0,
+            damped: 0.0,
+        },
         damped: 0.0,
+        history: Vec::new(),
+        last_incr: [0.0; 4],
+        hysteresis: false,
+        rising: 0,
+        back_to_base: 0,
+        deflection_peak: 0.0,
+        last_control: None,
+        n_target: settings.n_opt as f64,
+        after_last_resort: false,
     };
-    let mut damped = 0.0f64;
-    // (load, deflection) after each accepted step since the last jump
-    let mut history: Vec<(f64, f64, f64)> = Vec::new();
-    let mut last_incr = [0.0f64; 4]; // deflection, cmod, dissipation, local opening
-    let mut hysteresis = false; // after leaving dissipation control, wait for the load to fall
-    let mut rising = 0usize;
-    let mut back_to_base = 0usize;
-    let mut deflection_peak = 0.0f64;
-    // control, whether the step was shrunk, and the iteration count of the last step
-    let mut last_control: Option<(ControlKind, bool, f64)> = None;
-    // the iteration count the steps are sized for: n_opt, raised to the count a shrink failed
-    // to lower (a floor set by a slowly contracting mode, not by the step size)
-    let mut n_target = settings.n_opt as f64;
+    let (first_step, walk) = match checkpoint {
+        None => (1, start_walk),
+        Some(cp) => (cp.next_step, cp.restore(&mut st)?),
+    };
+    let Walk {
+        mut current,
+        mut dtau,
+        mut first,
+        mut records,
+        mut w_ext,
+        mut audit,
+        mut damped,
+        // (load, deflection, dissipation) after each accepted step since the last jump
+        mut history,
+        // deflection, cmod, dissipation, local opening
+        mut last_incr,
+        // after leaving dissipation control, wait for the load to fall
+        mut hysteresis,
+        mut rising,
+        mut back_to_base,
+        mut deflection_peak,
+        // control, whether the step was shrunk, and the iteration count of the last step
+        mut last_control,
+        // the iteration count the steps are sized for: n_opt, raised to the count a shrink
+        // failed to lower (a floor set by a slowly contracting mode, not by the step size)
+        mut n_target,
+        // the last step was taken by the last resort (`ladder.rs`)
+        mut after_last_resort,
+    } = walk;
     let mut completed = false;
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
-    // the last step was taken by the last resort (`ladder.rs`)
-    let mut after_last_resort = false;
 
-    'steps: for step in 1..=settings.max_steps {
-        if crate::interrupt::requested() {
+    'steps: for step in first_step..=settings.max_steps {
+        let stopping = crate::interrupt::requested();
+        if obs.wants_checkpoint(step, stopping) {
+            let walk = Walk {
+                current,
+                dtau,
+                first,
+                records: records.clone(),
+                w_ext,
+                audit,
+                damped,
+                history: history.clone(),
+                last_incr,
+                hysteresis,
+                rising,
+                back_to_base,
+                deflection_peak,
+                last_control,
+                n_target,
+                after_last_resort,
+            };
+            obs.on_checkpoint(&PathCheckpoint::capture(&st, step, walk))?;
+        }
+        if stopping {
             stop_reason = crate::interrupt::STOP_REASON.to_string();
             break;
         }
