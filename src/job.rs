@@ -168,6 +168,10 @@ impl Observer for Files<'_, '_> {
         Ok(())
     }
 
+    fn keeps_checkpoints(&self) -> bool {
+        self.checkpoints.every_s.is_some()
+    }
+
     fn wants_checkpoint(&mut self, _next_step: usize, stopping: bool) -> bool {
         let c = &self.checkpoints;
         match c.every_s {

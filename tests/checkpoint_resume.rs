@@ -28,6 +28,10 @@ impl Observer for Keep {
         Ok(())
     }
 
+    fn keeps_checkpoints(&self) -> bool {
+        true
+    }
+
     fn wants_checkpoint(&mut self, next_step: usize, _stopping: bool) -> bool {
         self.at.contains(&next_step)
     }

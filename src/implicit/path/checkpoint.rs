@@ -111,6 +111,13 @@ impl PathCheckpoint {
         }
     }
 
+    /// Take `records` as the records of the steps before the checkpoint (they are not copied at
+    /// every capture).
+    pub(super) fn set_records(&mut self, records: &[StepRecord]) {
+        self.walk.records.clear();
+        self.walk.records.extend_from_slice(records);
+    }
+
     /// The records of the steps before the checkpoint.
     pub fn records(&self) -> &[StepRecord] {
         &self.walk.records

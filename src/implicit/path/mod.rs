@@ -158,14 +158,21 @@ pub trait Observer {
         new_peak: bool,
     ) -> Result<(), SolverError>;
 
+    /// Whether this observer takes checkpoints at all. If so, the implicit solver captures the
+    /// state before every step (and keeps it through the step, for a stop inside it).
+    fn keeps_checkpoints(&self) -> bool {
+        false
+    }
+
     /// Whether a checkpoint of the state before `next_step` is wanted now (`stopping`: the run
-    /// was asked to stop and ends before that step). The implicit solver asks before every
-    /// step; nothing is captured unless this says yes.
+    /// was asked to stop and ends before that step); asked before every step when
+    /// [`Observer::keeps_checkpoints`].
     fn wants_checkpoint(&mut self, _next_step: usize, _stopping: bool) -> bool {
         false
     }
 
-    /// A checkpoint asked for by [`Observer::wants_checkpoint`].
+    /// A checkpoint asked for by [`Observer::wants_checkpoint`], or the one before a step that a
+    /// stop request ended inside (a dynamic jump).
     fn on_checkpoint(&mut self, _checkpoint: &PathCheckpoint) -> Result<(), SolverError> {
         Ok(())
     }
@@ -665,14 +672,18 @@ fn follow(
     let mut stop_reason = String::from("max_steps reached");
     let mut failure = None;
 
+    let keeps_checkpoints = obs.keeps_checkpoints();
     'steps: for step in first_step..=settings.max_steps {
         let stopping = crate::interrupt::requested();
-        if obs.wants_checkpoint(step, stopping) {
+        // the state before this step, kept through the step for a stop inside it (a dynamic
+        // jump ends at the stop request, and the step is then not taken); its records are added
+        // when it is written
+        let mut before = keeps_checkpoints.then(|| {
             let walk = Walk {
                 current,
                 dtau,
                 first,
-                records: records.clone(),
+                records: Vec::new(),
                 w_ext,
                 audit,
                 damped,
@@ -686,7 +697,14 @@ fn follow(
                 n_target,
                 after_last_resort,
             };
-            obs.on_checkpoint(&PathCheckpoint::capture(&st, step, walk))?;
+            PathCheckpoint::capture(&st, step, walk)
+        });
+        if let Some(cp) = before
+            .as_mut()
+            .filter(|_| obs.wants_checkpoint(step, stopping))
+        {
+            cp.set_records(&records);
+            obs.on_checkpoint(cp)?;
         }
         if stopping {
             stop_reason = crate::interrupt::STOP_REASON.to_string();
@@ -847,8 +865,13 @@ fn follow(
                             st.restart_from(&u0, lam0);
                             if crate::interrupt::requested() {
                                 // the user stopped the run during the jump: it ends at the last
-                                // converged step, not as a failure
+                                // converged step, not as a failure, and keeps the checkpoint
+                                // before this step
                                 stop_reason = crate::interrupt::STOP_REASON.to_string();
+                                if let Some(cp) = before.as_mut() {
+                                    cp.set_records(&records);
+                                    obs.on_checkpoint(cp)?;
+                                }
                                 break 'steps;
                             }
                             st.timings.failed_jumps += 1;
