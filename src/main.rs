@@ -393,7 +393,8 @@ struct ValidateArgs {
     /// Folder of the runs (default validation/runs; validation/quick/runs with --quick).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Reuse runs already in the output folder.
+    /// Reuse runs already in the output folder; a run stopped with a checkpoint (Ctrl-C, or
+    /// killed after its first 10 minutes) is continued from it.
     #[arg(long)]
     reuse: bool,
     /// Run nothing: write the report from the runs in the output folder (missing runs are

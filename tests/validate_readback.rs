@@ -142,7 +142,7 @@ fn the_section_of_a_run_is_read_back_for_the_report() {
             k: 0.001,
         },
     );
-    let run = run_seed(&case, 1, Path::new("."), &out, None);
+    let run = run_seed(&case, 1, Path::new("."), &out, None, false);
     assert!(run.completed(), "{}", run.status());
     let rows = read_section(&run.dir)
         .unwrap()

@@ -421,7 +421,9 @@ pub fn run_cases(
                 command: &command,
             });
         }
-        let done = opts.reuse && dir.join("summary.json").exists();
+        // a run stopped with a checkpoint is continued from it; one without is read as it is
+        let resume = opts.reuse && runs::resumable(&dir);
+        let done = opts.reuse && dir.join("summary.json").exists() && !resume;
         // after an interruption the remaining runs are read as they are on disk, and so are
         // the cases that `only` does not name
         let skipped = !opts.only.is_empty() && !opts.only.contains(&case.id);
@@ -447,7 +449,7 @@ pub fn run_cases(
         } else if done {
             runs::read_seed(case, seed, &opts.root, &opts.out_dir)
         } else {
-            runs::run_seed(case, seed, &opts.root, &opts.out_dir, progress)
+            runs::run_seed(case, seed, &opts.root, &opts.out_dir, progress, resume)
         };
         if let Some(p) = progress {
             p(&ProgressEvent::RunFinished {

@@ -88,13 +88,24 @@ pub fn command(case: &Case, seed: u64, dir: &Path) -> String {
     )
 }
 
-/// Run `case` with `seed` (the scenario file is read from `root`), reporting steps to `progress`.
+/// Seconds between the checkpoints of a validation run (`checkpoint.bin`, also written when the
+/// validation is stopped): `rcdem validate --reuse` continues a stopped run from it.
+pub const CHECKPOINT_EVERY_S: f64 = 600.0;
+
+/// Whether the run folder `dir` holds a checkpoint to continue from.
+pub fn resumable(dir: &Path) -> bool {
+    dir.join(crate::checkpoint::CHECKPOINT_FILE).exists()
+}
+
+/// Run `case` with `seed` (the scenario file is read from `root`), reporting steps to `progress`;
+/// with `resume`, continue the run in its folder from its checkpoint.
 pub fn run_seed(
     case: &Case,
     seed: u64,
     root: &Path,
     out_dir: &Path,
     progress: Option<&super::ProgressFn>,
+    resume: bool,
 ) -> SeedRun {
     let dir = run_dir(out_dir, case, seed);
     let mut run = SeedRun {
@@ -131,8 +142,8 @@ pub fn run_seed(
         solver: case.solver.unwrap_or(scenario.solver.kind),
         threads: 1,
         progress: Some(&mut on_step),
-        checkpoint_every_s: None,
-        resume: false,
+        checkpoint_every_s: Some(CHECKPOINT_EVERY_S),
+        resume,
     };
     if let Err(e) = job::run(&scenario, opts) {
         run.error = Some(e.to_string());
