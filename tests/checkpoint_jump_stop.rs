@@ -1,0 +1,94 @@
+//! A run stopped inside a dynamic jump (the relaxation ends at the stop request, the step is not
+//! taken) keeps the checkpoint of the state before that step, and the run continued from it
+//! follows the uninterrupted path bit for bit. Its own test binary: the stop request is
+//! process-wide.
+
+use rcdem::error::SolverError;
+use rcdem::implicit::{path::NoObserver, resume, run, Observer, PathCheckpoint, Settings};
+use rcdem::model::Model;
+use rcdem::record::StepRecord;
+use rcdem::scenario::Scenario;
+use std::path::Path;
+
+/// Asks to stop once step `stop_in` has begun (after its checkpoint question), and keeps what
+/// it is given.
+struct StopIn {
+    stop_in: usize,
+    taken: Vec<PathCheckpoint>,
+}
+
+impl Observer for StopIn {
+    fn on_step(
+        &mut self,
+        _: &Model,
+        _: &[f64],
+        _: &StepRecord,
+        _: bool,
+    ) -> Result<(), SolverError> {
+        Ok(())
+    }
+
+    fn keeps_checkpoints(&self) -> bool {
+        true
+    }
+
+    fn wants_checkpoint(&mut self, next_step: usize, _stopping: bool) -> bool {
+        if next_step == self.stop_in {
+            rcdem::interrupt::request();
+        }
+        false
+    }
+
+    fn on_checkpoint(&mut self, cp: &PathCheckpoint) -> Result<(), SolverError> {
+        self.taken.push(cp.clone());
+        Ok(())
+    }
+}
+
+fn setup() -> (Model, Settings) {
+    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
+    let (_, _, model) = rcdem::job::prepare(&s).unwrap();
+    let mut settings = Settings::from_scenario(&s, &model);
+    // few enough iterations that the attempts on the softening branch fail and jumps cross it
+    settings.max_iterations = 6;
+    (model, settings)
+}
+
+#[test]
+fn a_stop_inside_a_jump_keeps_the_checkpoint_before_its_step() {
+    let (mut model, settings) = setup();
+    let plain = run(&mut model, &settings, &mut NoObserver).unwrap();
+    assert!(plain.completed, "{}", plain.stop_reason);
+    // a jump whose relaxation outlasts the stop check (every 256 cycles)
+    let jump = plain
+        .records
+        .iter()
+        .find(|r| r.control == "jump" && r.iterations > 600)
+        .expect("a long jump")
+        .step;
+    let (mut model, settings) = setup();
+    let mut obs = StopIn {
+        stop_in: jump,
+        taken: Vec::new(),
+    };
+    let stopped = run(&mut model, &settings, &mut obs).unwrap();
+    rcdem::interrupt::clear();
+    assert_eq!(stopped.stop_reason, rcdem::interrupt::STOP_REASON);
+    assert_eq!(
+        stopped.records.len(),
+        jump - 1,
+        "the jump's step is not taken"
+    );
+    assert_eq!(obs.taken.len(), 1);
+    let cp = obs.taken.pop().unwrap();
+    assert_eq!(cp.next_step, jump);
+    let (mut model, settings) = setup();
+    let resumed = resume(&mut model, &settings, &mut NoObserver, cp).unwrap();
+    assert_eq!(resumed.records, plain.records);
+    assert!(resumed
+        .u
+        .iter()
+        .zip(&plain.u)
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert_eq!(resumed.timings.all_iterations, plain.timings.all_iterations);
+}
