@@ -18,6 +18,37 @@ const STEP_ENERGY_TOLERANCE: f64 = 1e-4;
 /// A step is rejected when the run's energy balance error would exceed this fraction of the work.
 const TOTAL_ENERGY_TOLERANCE: f64 = 5e-4;
 
+/// The energy limits of a step (SPEC §5): its own balance error `W − E − D − L` of the step,
+/// `step_error`, within [`STEP_ENERGY_TOLERANCE`] of the work `w` after it, and the run's error
+/// after it, `total_error`, within [`TOTAL_ENERGY_TOLERANCE`] of `w` — unless the run was already
+/// beyond that bound before the step (`error_before` of the work `w_before`). No step can undo
+/// an error of earlier steps (one accepted at the last halving level, where the limits are
+/// waived), and rejecting every later step for it collapsed the steps to the last halving
+/// level: Bažant–Kazemi d = 81.28 mm seed 2 after its snap-back step 1,837 (3.3e-3 W of
+/// trapezoidal error over a 0.077 mm return of the deflection) crawled at 1e-17 mm steps, 632
+/// steps below 1e-12 of their control; seed 1 after step 2,350 and the Table 3 compression block
+/// seed 1 after step 513 likewise. Such a run is then held to the step bound alone; its
+/// `energy_error` column shows the error it carries.
+pub(super) fn energy_limits(
+    step_error: f64,
+    total_error: f64,
+    w: f64,
+    error_before: f64,
+    w_before: f64,
+) -> Result<(), String> {
+    let beyond_before = error_before.abs() > TOTAL_ENERGY_TOLERANCE * w_before.abs();
+    if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs()
+        || (!beyond_before && total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs())
+    {
+        return Err(format!(
+            "energy balance of the step off by {:.2e} of the external work (the run's by {:.2e})",
+            step_error / w,
+            total_error / w
+        ));
+    }
+    Ok(())
+}
+
 /// Displacements beyond this fraction of the specimen size violate the small-displacement
 /// kinematics (SPEC §1) and mean a mechanism: such a step is rejected.
 const MAX_DISPLACEMENT_FRACTION: f64 = 0.05;
@@ -86,14 +117,8 @@ impl State<'_> {
             .sum();
         let total_error = w - stored - dissipated - audit.damped;
         let step_error = total_error - audit.error;
-        if step_error.abs() > STEP_ENERGY_TOLERANCE * w.abs()
-            || total_error.abs() > TOTAL_ENERGY_TOLERANCE * w.abs()
-        {
-            return Err(StepFailure::Limits(format!(
-                "energy balance of the step off by {:.2e} of the external work",
-                step_error / w
-            )));
-        }
+        energy_limits(step_error, total_error, w, audit.error, audit.work)
+            .map_err(StepFailure::Limits)?;
         self.check_unloading(u0, lam0)?;
         let umax = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if umax > MAX_DISPLACEMENT_FRACTION * self.size {
@@ -125,5 +150,38 @@ impl State<'_> {
             )));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const W: f64 = 1000.0;
+
+    #[test]
+    fn a_step_within_both_bounds_passes() {
+        assert!(energy_limits(0.05, 0.2, W, 0.15, 990.0).is_ok());
+    }
+
+    #[test]
+    fn a_step_off_by_more_than_its_bound_fails() {
+        let e = energy_limits(0.2, 0.2, W, 0.0, 990.0).unwrap_err();
+        assert!(e.contains("2.00e-4"), "{e}");
+    }
+
+    #[test]
+    fn a_good_step_that_carries_the_run_past_its_bound_fails() {
+        // 0.45 of 990 before (within 5e-4), 0.55 of 1000 after
+        assert!(energy_limits(0.099, 0.55, W, 0.451, 990.0).is_err());
+    }
+
+    #[test]
+    fn a_good_step_of_a_run_already_beyond_its_bound_passes() {
+        // 3.6e-3 of the work before, as Bažant–Kazemi d = 81.28 mm seed 2 after step 1,837
+        assert!(energy_limits(1e-12, 3.6, W, 3.6, 999.0).is_ok());
+        assert!(energy_limits(-0.09, 3.51, W, 3.6, 999.0).is_ok());
+        // ... but its steps still answer to their own bound
+        assert!(energy_limits(0.2, 3.8, W, 3.6, 999.0).is_err());
     }
 }
