@@ -3,55 +3,14 @@
 //! follows the uninterrupted path bit for bit. Its own test binary: the stop request is
 //! process-wide.
 
-use rcdem::error::SolverError;
-use rcdem::implicit::{path::NoObserver, resume, run, Observer, PathCheckpoint, Settings};
-use rcdem::model::Model;
-use rcdem::record::StepRecord;
-use rcdem::scenario::Scenario;
-use std::path::Path;
+mod common;
 
-/// Asks to stop once step `stop_in` has begun (after its checkpoint question), and keeps what
-/// it is given.
-struct StopIn {
-    stop_in: usize,
-    taken: Vec<PathCheckpoint>,
-}
+use common::Checkpoints;
+use rcdem::implicit::{path::NoObserver, resume, run};
 
-impl Observer for StopIn {
-    fn on_step(
-        &mut self,
-        _: &Model,
-        _: &[f64],
-        _: &StepRecord,
-        _: bool,
-    ) -> Result<(), SolverError> {
-        Ok(())
-    }
-
-    fn keeps_checkpoints(&self) -> bool {
-        true
-    }
-
-    fn wants_checkpoint(&mut self, next_step: usize, _stopping: bool) -> bool {
-        if next_step == self.stop_in {
-            rcdem::interrupt::request();
-        }
-        false
-    }
-
-    fn on_checkpoint(&mut self, cp: &PathCheckpoint) -> Result<(), SolverError> {
-        self.taken.push(cp.clone());
-        Ok(())
-    }
-}
-
-fn setup() -> (Model, Settings) {
-    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
-    let (_, _, model) = rcdem::job::prepare(&s).unwrap();
-    let mut settings = Settings::from_scenario(&s, &model);
-    // few enough iterations that the attempts on the softening branch fail and jumps cross it
-    settings.max_iterations = 6;
-    (model, settings)
+/// Few enough iterations that the attempts on the softening branch fail and jumps cross it.
+fn setup() -> (rcdem::model::Model, rcdem::implicit::Settings) {
+    common::notched_beam(Some(6), None)
 }
 
 #[test]
@@ -67,9 +26,9 @@ fn a_stop_inside_a_jump_keeps_the_checkpoint_before_its_step() {
         .expect("a long jump")
         .step;
     let (mut model, settings) = setup();
-    let mut obs = StopIn {
-        stop_in: jump,
-        taken: Vec::new(),
+    let mut obs = Checkpoints {
+        stop_in: Some(jump),
+        ..Default::default()
     };
     let stopped = run(&mut model, &settings, &mut obs).unwrap();
     rcdem::interrupt::clear();

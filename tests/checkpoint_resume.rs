@@ -4,56 +4,11 @@
 //! the pre-peak branch, after dynamic jumps (explicit and preconditioned relaxations) and near
 //! the end; and taking checkpoints does not change the path.
 
-use rcdem::error::SolverError;
-use rcdem::implicit::{path::NoObserver, resume, run, Observer, Outcome, PathCheckpoint, Settings};
-use rcdem::model::Model;
+mod common;
+
+use common::{notched_beam as setup, Checkpoints};
+use rcdem::implicit::{path::NoObserver, resume, run, Outcome};
 use rcdem::record::StepRecord;
-use rcdem::scenario::Scenario;
-use std::path::Path;
-
-/// Keeps a checkpoint before each of the steps `at`.
-struct Keep {
-    at: Vec<usize>,
-    taken: Vec<PathCheckpoint>,
-}
-
-impl Observer for Keep {
-    fn on_step(
-        &mut self,
-        _: &Model,
-        _: &[f64],
-        _: &StepRecord,
-        _: bool,
-    ) -> Result<(), SolverError> {
-        Ok(())
-    }
-
-    fn keeps_checkpoints(&self) -> bool {
-        true
-    }
-
-    fn wants_checkpoint(&mut self, next_step: usize, _stopping: bool) -> bool {
-        self.at.contains(&next_step)
-    }
-
-    fn on_checkpoint(&mut self, cp: &PathCheckpoint) -> Result<(), SolverError> {
-        self.taken.push(cp.clone());
-        Ok(())
-    }
-}
-
-fn setup(max_iterations: Option<usize>, jump_cycles: Option<usize>) -> (Model, Settings) {
-    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
-    let (_, _, model) = rcdem::job::prepare(&s).unwrap();
-    let mut settings = Settings::from_scenario(&s, &model);
-    if let Some(m) = max_iterations {
-        settings.max_iterations = m;
-    }
-    if let Some(j) = jump_cycles {
-        settings.jump_cycles = j;
-    }
-    (model, settings)
-}
 
 /// The attempt counters of a run (its seconds differ from run to run).
 fn counters(o: &Outcome) -> Vec<usize> {
@@ -115,9 +70,9 @@ fn check(
     at.dedup();
     assert!(!at.is_empty());
     let (mut model, settings) = setup(max_iterations, jump_cycles);
-    let mut keep = Keep {
+    let mut keep = Checkpoints {
         at: at.clone(),
-        taken: Vec::new(),
+        ..Default::default()
     };
     let kept = run(&mut model, &settings, &mut keep).unwrap();
     same_path(&plain, &kept, "with checkpoints taken");

@@ -6,16 +6,10 @@
 
 mod common;
 
-use rcdem::implicit::{path::NoObserver, run, Outcome, Settings};
-use rcdem::scenario::Scenario;
-use std::path::Path;
+use rcdem::implicit::{path::NoObserver, run, Outcome};
 
 fn solve(jump_cycles: usize) -> Outcome {
-    let s = Scenario::load(Path::new("tests/data/notched_beam_small.toml")).unwrap();
-    let (_, _, mut model) = rcdem::job::prepare(&s).unwrap();
-    let mut settings = Settings::from_scenario(&s, &model);
-    settings.max_iterations = MAX_ITERATIONS;
-    settings.jump_cycles = jump_cycles;
+    let (mut model, settings) = common::notched_beam(Some(MAX_ITERATIONS), Some(jump_cycles));
     let out = run(&mut model, &settings, &mut NoObserver).unwrap();
     assert!(out.failure.is_none(), "{:?}", out.failure);
     out

@@ -215,3 +215,64 @@ pub fn analyse_in_temp(
     let _ = std::fs::remove_dir_all(&out);
     r
 }
+
+/// The small notched beam of `tests/data/notched_beam_small.toml`, built, with its settings;
+/// `max_iterations` and `jump_cycles` override the scenario's (6 iterations make the attempts on
+/// the softening branch fail, so that jumps cross it).
+pub fn notched_beam(
+    max_iterations: Option<usize>,
+    jump_cycles: Option<usize>,
+) -> (Model, rcdem::implicit::Settings) {
+    let s =
+        rcdem::scenario::Scenario::load(std::path::Path::new("tests/data/notched_beam_small.toml"))
+            .unwrap();
+    let (_, _, model) = rcdem::job::prepare(&s).unwrap();
+    let mut settings = rcdem::implicit::Settings::from_scenario(&s, &model);
+    if let Some(m) = max_iterations {
+        settings.max_iterations = m;
+    }
+    if let Some(j) = jump_cycles {
+        settings.jump_cycles = j;
+    }
+    (model, settings)
+}
+
+/// An observer that keeps the checkpoints before the steps `at`, and asks the run to stop (the
+/// process-wide request) once step `stop_in` has begun.
+#[derive(Default)]
+pub struct Checkpoints {
+    pub at: Vec<usize>,
+    pub stop_in: Option<usize>,
+    pub taken: Vec<rcdem::implicit::PathCheckpoint>,
+}
+
+impl rcdem::implicit::Observer for Checkpoints {
+    fn on_step(
+        &mut self,
+        _: &Model,
+        _: &[f64],
+        _: &rcdem::record::StepRecord,
+        _: bool,
+    ) -> Result<(), rcdem::error::SolverError> {
+        Ok(())
+    }
+
+    fn keeps_checkpoints(&self) -> bool {
+        true
+    }
+
+    fn wants_checkpoint(&mut self, next_step: usize, _stopping: bool) -> bool {
+        if self.stop_in == Some(next_step) {
+            rcdem::interrupt::request();
+        }
+        self.at.contains(&next_step)
+    }
+
+    fn on_checkpoint(
+        &mut self,
+        cp: &rcdem::implicit::PathCheckpoint,
+    ) -> Result<(), rcdem::error::SolverError> {
+        self.taken.push(cp.clone());
+        Ok(())
+    }
+}
